@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(vservo-sim VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Simulator for vision-based robot control")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(vservo_warnings INTERFACE)
+target_compile_options(vservo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+
+# The engine: model, stages, step. No YAML, no files, no printing.
+add_library(vservo_sim
+  sim/kinematics.cpp sim/dynamics.cpp sim/camera.cpp sim/measurement.cpp
+  sim/trajectory.cpp sim/controller.cpp sim/integrator.cpp sim/simulation.cpp sim/metrics.cpp)
+add_library(vservo::sim ALIAS vservo_sim)
+target_include_directories(vservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vservo_sim PUBLIC Eigen3::Eigen PRIVATE vservo_warnings)
+
+# The boundary: scenario files in, CSV and JSON out.
+configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
+add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
+            io/sidecar.cpp)
+add_library(vservo::io ALIAS vservo_io)
+target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vservo_io PUBLIC vservo::sim nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp vservo_warnings)
+
+add_executable(vservo-sim app/main.cpp)
+target_link_libraries(vservo-sim PRIVATE vservo::io CLI11::CLI11 vservo_warnings)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(test)
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(vservo-bench bench/bench_sim.cpp)
+  target_link_libraries(vservo-bench PRIVATE vservo::io benchmark::benchmark vservo_warnings)
+endif()

@@ -1,0 +1,129 @@
+// vservo-sim: the command line. Parses arguments, calls the library, prints.
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/csv_writer.hpp"
+#include "io/scenario.hpp"
+#include "io/sidecar.hpp"
+#include "io/version.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitDiverged = 3;
+
+const char* integrator_name(vservo::Integrator i) {
+  switch (i) {
+    case vservo::Integrator::semi_implicit_euler: return "semi-implicit Euler";
+    case vservo::Integrator::explicit_euler: return "explicit Euler";
+    case vservo::Integrator::rk4: return "RK4";
+  }
+  return "?";
+}
+
+void print_row(const char* label, const char* unit, const vservo::Vec3& v) {
+  std::printf("  %-26s %12.6g %12.6g %12.6g   %s\n", label, v[0], v[1], v[2], unit);
+}
+
+void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, double wall,
+                   const std::string& csv, long rows) {
+  const vservo::Model& m = sc.model;
+  const vservo::Metrics& mt = r.metrics;
+  std::printf("%s (%s, seed %llu)\n", m.name.c_str(), sc.source.c_str(),
+              static_cast<unsigned long long>(sc.seed));
+  std::printf("  %ld steps of %g s (%s), %g s simulated; wall %.3f s, %.3g steps/s\n", r.steps,
+              m.sim.dt, integrator_name(m.sim.integrator),
+              static_cast<double>(r.steps) * m.sim.dt, wall,
+              wall > 0 ? static_cast<double>(r.steps) / wall : 0.0);
+  std::printf("  %-26s %12s %12s %12s\n", "", "joint 1", "joint 2", "joint 3");
+  print_row("max |e| (image)", "rad, rad, m", mt.max_abs_e);
+  print_row("RMS e (image)", "rad, rad, m", mt.rms_e());
+  print_row("max |e_true|", "rad, rad, m", mt.max_abs_e_true);
+  char label[64];
+  std::snprintf(label, sizeof label, "max |e_true|, t >= %g s", m.metrics_transient);
+  print_row(label, "rad, rad, m", mt.max_abs_e_true_after);
+  print_row("peak |tau|", "N m, N m, N", mt.max_abs_tau);
+  if (!csv.empty()) std::printf("  wrote %s (%ld rows) and its .json sidecar\n", csv.c_str(), rows);
+}
+
+std::string sidecar_path(const std::string& csv) {
+  std::filesystem::path p(csv);
+  p.replace_extension(".json");
+  return p.string();
+}
+
+int cmd_run(const std::string& file, const std::vector<std::string>& sets,
+            std::optional<std::string> out, bool quiet) {
+  const vservo::Scenario sc = vservo::load_scenario(file, sets);
+  std::string csv = out ? *out : sc.output.file;
+  if (csv.empty()) csv = "runs/" + sc.model.name + ".csv";
+
+  vservo::CsvWriter writer(csv);
+  const auto t0 = std::chrono::steady_clock::now();
+  const vservo::RunResult r = vservo::run(sc.model, sc.output.log_every,
+                                          [&](const vservo::State& s) { writer.row(s); });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  writer.commit();
+  vservo::write_sidecar(sidecar_path(csv), vservo::sidecar_json(sc, r, csv, writer.rows()));
+  if (!quiet) print_summary(sc, r, wall, csv, writer.rows());
+  if (r.diverged) {
+    std::fprintf(stderr, "vservo-sim: %s: %s; %s keeps the %ld rows before it\n", file.c_str(),
+                 r.message.c_str(), csv.c_str(), writer.rows());
+    return kExitDiverged;
+  }
+  return 0;
+}
+
+int cmd_validate(const std::string& file, const std::vector<std::string>& sets) {
+  const vservo::Scenario sc = vservo::load_scenario(file, sets);
+  std::printf("%s: ok (%s, %ld steps)\n", file.c_str(), sc.model.name.c_str(),
+              vservo::step_count(sc.model));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vservo-sim: simulator for vision-based robot control"};
+  app.set_version_flag("--version", std::string("vservo-sim ") + vservo::kVersion);
+  app.require_subcommand(1);
+
+  std::string file;
+  std::vector<std::string> sets;
+  std::string out;
+  bool quiet = false;
+
+  CLI::App* run = app.add_subcommand("run", "Run a scenario, write its CSV trace and JSON sidecar");
+  run->add_option("scenario", file, "Scenario YAML file")->required();
+  run->add_option("-o,--out", out, "CSV output file (default: output.file, else runs/NAME.csv)");
+  run->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+  run->add_flag("-q,--quiet", quiet, "Print nothing but errors");
+
+  CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
+  validate->add_option("scenario", file, "Scenario YAML file")->required();
+  validate->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run) return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet);
+    return cmd_validate(file, sets);
+  } catch (const vservo::cfg::ConfigError& e) {
+    std::fprintf(stderr, "vservo-sim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vservo-sim: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,57 @@
+// vservo-bench: speed of the simulation loop (not part of the test run).
+//   BM_Step: ns per full step (reference, measure, control, dynamics, integrate), no logging
+//   BM_Traj3RunWithCsv: wall time of the whole traj3 scenario run with its CSV written
+// Run from the repository root: build/vservo-bench [--benchmark_filter=...]
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "io/csv_writer.hpp"
+#include "io/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+vservo::Scenario traj3() { return vservo::load_scenario("scenarios/traj3.yaml"); }
+
+void BM_Step(benchmark::State& st) {
+  const vservo::Model m = traj3().model;
+  vservo::State s = vservo::initial_state(m);
+  const long n = vservo::step_count(m);
+  for (auto _ : st) {
+    vservo::evaluate(m, s);
+    vservo::stage_integrate(m, s);
+    if (s.step == n) s = vservo::initial_state(m);  // stay on the scenario's 8 s path
+    benchmark::DoNotOptimize(s.q);
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_Step);
+
+void BM_Traj3RunNoLog(benchmark::State& st) {
+  const vservo::Model m = traj3().model;
+  for (auto _ : st) {
+    const vservo::RunResult r = vservo::run(m, 1, nullptr);
+    benchmark::DoNotOptimize(r.metrics.max_abs_e);
+  }
+}
+BENCHMARK(BM_Traj3RunNoLog)->Unit(benchmark::kMillisecond);
+
+void BM_Traj3RunWithCsv(benchmark::State& st) {
+  const vservo::Scenario sc = traj3();
+  const std::string out = (std::filesystem::temp_directory_path() / "vservo-bench.csv").string();
+  for (auto _ : st) {
+    vservo::CsvWriter w(out);
+    const vservo::RunResult r =
+        vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) { w.row(s); });
+    w.commit();
+    benchmark::DoNotOptimize(r.steps);
+  }
+  std::filesystem::remove(out);
+}
+BENCHMARK(BM_Traj3RunWithCsv)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

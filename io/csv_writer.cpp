@@ -1,0 +1,95 @@
+#include "io/csv_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace vservo {
+
+namespace {
+
+// One column per joint i = 0, 1, 2 from a member expression of the state.
+#define VS_JOINT_COLUMNS(prefix, unit, what, expr)                                     \
+  Column{prefix "1", unit, what, [](const State& s) { constexpr int i = 0; return expr; }}, \
+  Column{prefix "2", unit, what, [](const State& s) { constexpr int i = 1; return expr; }}, \
+  Column{prefix "3", unit, what, [](const State& s) { constexpr int i = 2; return expr; }}
+
+#define VS_COLUMN(name, unit, what, expr) \
+  Column { name, unit, what, [](const State& s) { return expr; } }
+
+const std::vector<Column> kColumns = {
+    VS_COLUMN("t", "s", "time", s.t),
+    VS_JOINT_COLUMNS("q_des", "rad, rad, m", "desired joint value", s.ref.q[i]),
+    VS_JOINT_COLUMNS("qd_des", "rad/s, rad/s, m/s", "desired joint velocity", s.ref.qd[i]),
+    VS_JOINT_COLUMNS("q", "rad, rad, m", "joint value", s.q[i]),
+    VS_JOINT_COLUMNS("qd", "rad/s, rad/s, m/s", "joint velocity", s.qd[i]),
+    VS_JOINT_COLUMNS("qdd", "rad/s^2, rad/s^2, m/s^2",
+                     "joint acceleration produced by tau at (q, qd)", s.qdd[i]),
+    VS_JOINT_COLUMNS("tau", "N m, N m, N", "torque/force applied over the next step", s.tau[i]),
+    VS_JOINT_COLUMNS("e", "rad, rad, m", "image-space error q_des_img - q_img", s.e[i]),
+    VS_JOINT_COLUMNS("edot", "rad/s, rad/s, m/s", "error rate used by the PD law", s.edot[i]),
+    VS_JOINT_COLUMNS("e_true", "rad, rad, m", "true joint error q_des - q", s.ref.q[i] - s.q[i]),
+    VS_JOINT_COLUMNS("q_img", "rad, rad, m", "joint value recovered from the image", s.q_img[i]),
+    VS_JOINT_COLUMNS("q_des_img", "rad, rad, m", "desired joint value through the cameras",
+                     s.q_des_img[i]),
+    VS_COLUMN("I1", "px", "O1 column, overhead camera", s.img.I1),
+    VS_COLUMN("J1", "px", "O1 row, overhead camera", s.img.J1),
+    VS_COLUMN("I2", "px", "O2 column, overhead camera", s.img.I2),
+    VS_COLUMN("J2", "px", "O2 row, overhead camera", s.img.J2),
+    VS_COLUMN("K", "px", "ring mark, side camera", s.img.K),
+    VS_COLUMN("I1_des", "px", "desired O1 column", s.img_des.I1),
+    VS_COLUMN("J1_des", "px", "desired O1 row", s.img_des.J1),
+    VS_COLUMN("I2_des", "px", "desired O2 column", s.img_des.I2),
+    VS_COLUMN("J2_des", "px", "desired O2 row", s.img_des.J2),
+    VS_COLUMN("K_des", "px", "desired ring mark", s.img_des.K),
+    VS_COLUMN("x", "m", "end point O3, base frame", s.origins.O3.x()),
+    VS_COLUMN("y", "m", "end point O3, base frame", s.origins.O3.y()),
+    VS_COLUMN("z", "m", "end point O3, base frame", s.origins.O3.z()),
+    VS_COLUMN("x_des", "m", "desired end point", s.origins_des.O3.x()),
+    VS_COLUMN("y_des", "m", "desired end point", s.origins_des.O3.y()),
+    VS_COLUMN("z_des", "m", "desired end point", s.origins_des.O3.z()),
+};
+
+#undef VS_JOINT_COLUMNS
+#undef VS_COLUMN
+
+constexpr std::size_t kFlushBytes = 1 << 20;
+
+}  // namespace
+
+const std::vector<Column>& csv_columns() { return kColumns; }
+
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+CsvWriter::CsvWriter(const std::string& path) : file_(path) {
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    if (c) buf_ += ',';
+    buf_ += kColumns[c].name;
+  }
+  buf_ += '\n';
+}
+
+void CsvWriter::row(const State& s) {
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    if (c) buf_ += ',';
+    append_number(buf_, kColumns[c].get(s));
+  }
+  buf_ += '\n';
+  ++rows_;
+  if (buf_.size() >= kFlushBytes) flush();
+}
+
+void CsvWriter::flush() {
+  file_.write(buf_);
+  buf_.clear();
+}
+
+void CsvWriter::commit() {
+  flush();
+  file_.commit();
+}
+
+}  // namespace vservo

@@ -1,0 +1,370 @@
+#include "io/scenario.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace vservo {
+
+namespace {
+
+using cfg::Node;
+using Kind = cfg::Node::Kind;
+
+// The admissible range of a number.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;  // lo itself excluded
+
+  bool contains(double v) const { return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi; }
+  std::string describe() const {
+    std::ostringstream os;
+    if (std::isinf(lo) && std::isinf(hi)) return "a finite number";
+    if (std::isinf(hi)) {
+      os << "a number " << (lo_open ? "> " : ">= ") << lo;
+    } else {
+      os << "a number in " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+    }
+    return os.str();
+  }
+};
+constexpr Range kAny{};
+constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true};
+constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false};
+
+std::string show(const Node& n) {
+  switch (n.kind) {
+    case Kind::scalar: return "'" + n.scalar + "'";
+    case Kind::sequence: return "a list";
+    case Kind::map: return "a map";
+    default: return "nothing";
+  }
+}
+
+bool parse_double(const std::string& s, double& v) {
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (b != e && *b == '+') ++b;
+  const auto [p, ec] = std::from_chars(b, e, v);
+  return ec == std::errc() && p == e;
+}
+
+// Reads one map of the tree, key by key, into the engine's structs; records every value it
+// hands out (defaults too) in `out`, and reports keys it was never asked for.
+class Reader {
+ public:
+  Reader(const Node* node, const Node& anchor, std::string path, nlohmann::json& out)
+      : node_(node), anchor_(anchor), path_(std::move(path)), out_(out) {
+    if (node_ && node_->kind == Kind::null) node_ = nullptr;  // "section:" left empty
+    if (node_ && node_->kind != Kind::map) cfg::fail(*node_, path_, "expected a map, got " + show(*node_));
+    if (!out_.is_object()) out_ = nlohmann::json::object();
+  }
+
+  bool has(std::string_view key) const { return node_ && node_->find(key); }
+
+  double number(const char* key, double def, Range r = kAny) {
+    const Node* n = lookup(key);
+    const double v = n ? to_number(*n, sub(key), r) : def;
+    out_[key] = v;
+    return v;
+  }
+
+  long integer(const char* key, long def, long lo) {
+    const Node* n = lookup(key);
+    long v = def;
+    if (n) {
+      const double d = to_number(*n, sub(key), Range{static_cast<double>(lo)});
+      if (d != std::floor(d) || std::abs(d) > 9e15)
+        cfg::fail(*n, sub(key), "expected a whole number, got " + show(*n));
+      v = static_cast<long>(d);
+    }
+    out_[key] = v;
+    return v;
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const char* key, const Eigen::Matrix<double, N, 1>& def,
+                                     Range r = kAny) {
+    const Node* n = lookup(key);
+    Eigen::Matrix<double, N, 1> v = def;
+    if (n) {
+      if (n->kind != Kind::sequence || n->seq.size() != static_cast<std::size_t>(N))
+        cfg::fail(*n, sub(key), "expected a list of " + std::to_string(N) + " numbers, got " +
+                                    (n->kind == Kind::sequence
+                                         ? "a list of " + std::to_string(n->seq.size())
+                                         : show(*n)));
+      for (int i = 0; i < N; ++i)
+        v[i] = to_number(n->seq[static_cast<std::size_t>(i)],
+                         sub(key) + "[" + std::to_string(i) + "]", r);
+    }
+    out_[key] = std::vector<double>(v.data(), v.data() + N);
+    return v;
+  }
+
+  bool boolean(const char* key, bool def) {
+    const Node* n = lookup(key);
+    bool v = def;
+    if (n) {
+      if (n->kind == Kind::scalar && (n->scalar == "true" || n->scalar == "True"))
+        v = true;
+      else if (n->kind == Kind::scalar && (n->scalar == "false" || n->scalar == "False"))
+        v = false;
+      else
+        cfg::fail(*n, sub(key), "expected true or false, got " + show(*n));
+    }
+    out_[key] = v;
+    return v;
+  }
+
+  std::string text(const char* key, const std::string& def) {
+    const Node* n = lookup(key);
+    std::string v = def;
+    if (n) {
+      if (n->kind != Kind::scalar) cfg::fail(*n, sub(key), "expected a text, got " + show(*n));
+      v = n->scalar;
+    }
+    out_[key] = v;
+    return v;
+  }
+
+  template <class E>
+  E choice(const char* key, E def, std::initializer_list<std::pair<const char*, E>> options) {
+    const Node* n = lookup(key);
+    const char* name = nullptr;
+    for (const auto& [s, e] : options)
+      if (e == def) name = s;
+    E v = def;
+    if (n) {
+      std::string valid;
+      bool found = false;
+      for (const auto& [s, e] : options) {
+        valid += (valid.empty() ? "" : ", ") + std::string(s);
+        if (n->kind == Kind::scalar && n->scalar == s) {
+          v = e;
+          name = s;
+          found = true;
+        }
+      }
+      if (!found) cfg::fail(*n, sub(key), "expected one of " + valid + ", got " + show(*n));
+    }
+    out_[key] = name;
+    return v;
+  }
+
+  Reader section(const char* key) {
+    const Node* n = lookup(key);
+    return Reader(n, n ? *n : anchor(), sub(key), out_[key]);
+  }
+
+  // Throws for the first key of this map nobody asked for, suggesting the nearest valid one.
+  void finish() const {
+    if (!node_) return;
+    for (const auto& [key, value] : node_->map) {
+      if (seen_.count(key)) continue;
+      std::string best;
+      std::size_t best_d = std::numeric_limits<std::size_t>::max();
+      for (const auto& s : seen_) {
+        const std::size_t d = cfg::edit_distance(key, s);
+        if (d < best_d) best_d = d, best = s;
+      }
+      std::string msg = "unknown key";
+      const std::size_t close_enough = std::max<std::size_t>(2, key.size() / 3);
+      if (!best.empty() && best_d <= close_enough) {
+        msg += " (did you mean '" + sub(best.c_str()) + "'?)";
+      } else if (!seen_.empty()) {
+        std::string valid;
+        for (const auto& s : seen_) valid += (valid.empty() ? "" : ", ") + s;
+        msg += " (valid here: " + valid + ")";
+      }
+      cfg::fail(value, sub(key.c_str()), msg);
+    }
+  }
+
+  const Node& anchor() const { return node_ ? *node_ : anchor_; }
+  const Node* node(const char* key) const { return node_ ? node_->find(key) : nullptr; }
+  std::string sub(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  nlohmann::json& out() { return out_; }
+
+ private:
+  const Node* lookup(const char* key) {
+    seen_.insert(key);
+    const Node* n = node_ ? node_->find(key) : nullptr;
+    return n && n->kind == Kind::null ? nullptr : n;
+  }
+
+  static double to_number(const Node& n, const std::string& path, Range r) {
+    double v = 0;
+    if (n.kind != Kind::scalar || !parse_double(n.scalar, v))
+      cfg::fail(n, path, "expected a number, got " + show(n));
+    if (!r.contains(v)) cfg::fail(n, path, "expected " + r.describe() + ", got " + n.scalar);
+    return v;
+  }
+
+  const Node* node_;
+  const Node& anchor_;
+  std::string path_;
+  nlohmann::json& out_;
+  std::set<std::string> seen_;
+};
+
+constexpr std::initializer_list<std::pair<const char*, Rounding>> kRounding = {
+    {"nearest", Rounding::nearest}, {"floor", Rounding::floor}};
+
+Robot read_robot(Reader r) {
+  Robot robot;
+  const Vec2 links = r.vector<2>("link_lengths", Vec2(robot.a1, robot.a2), kPositive);
+  robot.a1 = links[0];
+  robot.a2 = links[1];
+  robot.d1 = r.number("base_height", robot.d1, kPositive);
+  const Vec2 stroke = r.vector<2>("stroke", Vec2(robot.q3_min, robot.q3_max));
+  if (stroke[1] <= stroke[0])
+    cfg::fail(*r.node("stroke"), r.sub("stroke"), "expected [min, max] with min < max");
+  robot.q3_min = stroke[0];
+  robot.q3_max = stroke[1];
+  robot.mass = r.vector<3>("masses", robot.mass, kPositive);
+  robot.friction = r.vector<3>("friction", robot.friction, kNonNegative);
+  robot.friction_enabled = r.boolean("friction_enabled", robot.friction_enabled);
+  robot.gravity = r.number("gravity", robot.gravity, kNonNegative);
+  r.finish();
+  return robot;
+}
+
+Cameras read_cameras(Reader r) {
+  Cameras cams;
+  {
+    Reader c = r.section("overhead");
+    OverheadCamera& o = cams.overhead;
+    o.pixel_size = c.number("pixel_size", o.pixel_size, kPositive);
+    const Vec2 centre = c.vector<2>("center", Vec2(o.I0, o.J0));
+    o.I0 = centre[0];
+    o.J0 = centre[1];
+    o.rounding = c.choice("rounding", o.rounding, kRounding);
+    c.finish();
+  }
+  {
+    Reader c = r.section("side");
+    SideCamera& s = cams.side;
+    s.pixel_size = c.number("pixel_size", s.pixel_size, kPositive);
+    s.K0 = c.number("center", s.K0);
+    s.rounding = c.choice("rounding", s.rounding, kRounding);
+    c.finish();
+  }
+  r.finish();
+  return cams;
+}
+
+Controller read_controller(Reader r) {
+  Controller c;
+  c.kp = r.vector<3>("kp", c.kp, kNonNegative);
+  c.kd = r.vector<3>("kd", c.kd, kNonNegative);
+  c.edot = r.choice("edot", c.edot,
+                    {{"reference", EdotSource::reference},
+                     {"difference", EdotSource::difference},
+                     {"filtered", EdotSource::filtered}});
+  c.filter_tau = r.number("filter_time_constant", c.filter_tau, kPositive);
+  r.finish();
+  return c;
+}
+
+Trajectory read_trajectory(Reader r) {
+  enum class Type { traj1, traj2, traj3 };
+  const Type type = r.choice("type", Type::traj1,
+                             {{"traj1", Type::traj1}, {"traj2", Type::traj2}, {"traj3", Type::traj3}});
+  Trajectory traj;
+  switch (type) {
+    case Type::traj1: {
+      Traj1 p;
+      p.velocity = r.vector<3>("joint_velocity", p.velocity);
+      traj = p;
+      break;
+    }
+    case Type::traj2: {
+      Traj2 p;
+      p.peak_velocity = r.vector<3>("peak_velocity", p.peak_velocity);
+      p.frequency = r.vector<3>("frequency", p.frequency, kPositive);
+      p.d3 = r.number("center3", p.d3);
+      traj = p;
+      break;
+    }
+    case Type::traj3: {
+      Traj3 p;
+      p.angular_velocity = r.number("angular_velocity", p.angular_velocity);
+      p.z_velocity = r.number("z_velocity", p.z_velocity);
+      traj = p;
+      break;
+    }
+  }
+  r.finish();
+  return traj;
+}
+
+Simulation read_simulation(Reader r) {
+  Simulation s;
+  s.dt = r.number("step", s.dt, kPositive);
+  s.duration = r.number("duration", s.duration, kPositive);
+  if (s.dt > s.duration) cfg::fail(*r.node("step"), r.sub("step"), "longer than simulation.duration");
+  s.integrator = r.choice("integrator", s.integrator,
+                          {{"semi_implicit_euler", Integrator::semi_implicit_euler},
+                           {"explicit_euler", Integrator::explicit_euler},
+                           {"rk4", Integrator::rk4}});
+  s.max_velocity = r.number("max_velocity", s.max_velocity, kPositive);
+  r.finish();
+  return s;
+}
+
+}  // namespace
+
+Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
+  Scenario sc;
+  sc.source = source;
+  Reader top(&root, root, "", sc.resolved);
+  const std::string stem = std::filesystem::path(source).stem().string();
+  sc.model.name = top.text("name", stem.empty() ? "scenario" : stem);
+  top.text("description", "");
+  sc.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
+  sc.model.robot = read_robot(top.section("robot"));
+  sc.model.cameras = read_cameras(top.section("cameras"));
+  sc.model.controller = read_controller(top.section("controller"));
+  sc.model.trajectory = read_trajectory(top.section("trajectory"));
+  sc.model.sim = read_simulation(top.section("simulation"));
+  if (top.has("initial")) {
+    Reader ini = top.section("initial");
+    sc.model.sim.has_initial = true;
+    sc.model.sim.q0 = ini.vector<3>("q", Vec3::Zero());
+    sc.model.sim.qd0 = ini.vector<3>("qd", Vec3::Zero());
+    ini.finish();
+  }
+  {
+    Reader out = top.section("output");
+    sc.output.file = out.text("file", "");
+    sc.output.log_every = out.integer("log_every", sc.output.log_every, 1);
+    out.finish();
+  }
+  {
+    Reader met = top.section("metrics");
+    sc.model.metrics_transient = met.number("transient", sc.model.metrics_transient, kNonNegative);
+    met.finish();
+  }
+  top.finish();
+  return sc;
+}
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  cfg::Node root = cfg::load_file(file);
+  for (const auto& o : overrides) cfg::apply_override(root, o);
+  return decode_scenario(root, file.string());
+}
+
+Scenario scenario_from_text(const std::string& yaml, const std::string& origin,
+                            const std::vector<std::string>& overrides) {
+  cfg::Node root = cfg::parse_text(yaml, origin);
+  if (root.kind == Kind::null) root.kind = Kind::map;
+  if (root.kind != Kind::map) cfg::fail(root, "", "a scenario must be a map of keys");
+  for (const auto& o : overrides) cfg::apply_override(root, o);
+  return decode_scenario(root, origin);
+}
+
+}  // namespace vservo

@@ -1,0 +1,53 @@
+#include "io/sidecar.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/version.hpp"
+
+namespace vservo {
+
+namespace {
+std::vector<double> arr(const Vec3& v) { return {v[0], v[1], v[2]}; }
+}  // namespace
+
+nlohmann::json metrics_json(const RunResult& r) {
+  const Metrics& m = r.metrics;
+  return {
+      {"steps", r.steps},
+      {"diverged", r.diverged},
+      {"divergence", r.message},
+      {"max_abs_e", arr(m.max_abs_e)},
+      {"rms_e", arr(m.rms_e())},
+      {"max_abs_e_true", arr(m.max_abs_e_true)},
+      {"max_abs_e_true_after_transient", arr(m.max_abs_e_true_after)},
+      {"peak_abs_tau", arr(m.max_abs_tau)},
+  };
+}
+
+nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::string& csv_path,
+                            long rows) {
+  nlohmann::json cols = nlohmann::json::array();
+  for (const Column& c : csv_columns())
+    cols.push_back({{"name", c.name}, {"unit", c.unit}, {"description", c.what}});
+  return {
+      {"program", "vservo-sim"},
+      {"version", kVersion},
+      {"scenario", sc.model.name},
+      {"source", sc.source},
+      {"seed", sc.seed},
+      {"csv", csv_path},
+      {"rows", rows},
+      {"metrics", metrics_json(r)},
+      {"columns", cols},
+      {"parameters", sc.resolved},
+  };
+}
+
+void write_sidecar(const std::string& path, const nlohmann::json& j) {
+  AtomicFile f(path);
+  f.write(j.dump(2));
+  f.write("\n");
+  f.commit();
+}
+
+}  // namespace vservo

@@ -1,0 +1,23 @@
+#pragma once
+// The JSON sidecar FILE.json beside FILE.csv: program, scenario, seed, resolved parameters,
+// columns with units, and the run's metrics. No wall time: the same scenario and seed
+// give the same bytes.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "io/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace vservo {
+
+// The metrics of a run, with units in the key names' documentation (docs/scenario-schema.md).
+nlohmann::json metrics_json(const RunResult& r);
+
+nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::string& csv_path,
+                            long rows);
+
+// Written atomically to `path`.
+void write_sidecar(const std::string& path, const nlohmann::json& j);
+
+}  // namespace vservo

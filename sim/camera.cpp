@@ -1,0 +1,24 @@
+#include "sim/camera.hpp"
+
+#include <cmath>
+
+namespace vservo {
+
+double quantise(double pixels, Rounding rounding) {
+  return rounding == Rounding::floor ? std::floor(pixels) : std::nearbyint(pixels);
+}
+
+ImagePoints project(const Cameras& cams, const JointOrigins& o) {
+  const OverheadCamera& c1 = cams.overhead;
+  const SideCamera& c2 = cams.side;
+  const double inv_p = 1.0 / c1.pixel_size;
+  ImagePoints ip;
+  ip.I1 = c1.I0 + quantise(o.O1.x() * inv_p, c1.rounding);
+  ip.J1 = c1.J0 + quantise(o.O1.y() * inv_p, c1.rounding);
+  ip.I2 = c1.I0 + quantise(o.O2.x() * inv_p, c1.rounding);
+  ip.J2 = c1.J0 + quantise(o.O2.y() * inv_p, c1.rounding);
+  ip.K = c2.K0 + quantise(o.O3.z() / c2.pixel_size, c2.rounding);
+  return ip;
+}
+
+}  // namespace vservo

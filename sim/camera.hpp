@@ -1,0 +1,23 @@
+#pragma once
+// Scaled orthographic projection plus digitisation (model-notes section 2, eqs 4.16-4.22):
+//   I = I0 + Q(x / p),  J = J0 + Q(y / p)   overhead camera, p = object-space pixel size
+//   K = K0 + Q(z / p2)                      side camera
+
+#include "sim/kinematics.hpp"
+
+namespace vservo {
+
+// Digital image coordinates of the three marks, px (integers + the camera centre).
+struct ImagePoints {
+  double I1 = 0, J1 = 0;  // O1, overhead camera
+  double I2 = 0, J2 = 0;  // O2, overhead camera
+  double K = 0;           // ring mark (z of O3), side camera
+};
+
+// analog coordinate in pixels => integer pixel
+double quantise(double pixels, Rounding rounding);
+
+// joint origins (m, B) => digital image coordinates (px)
+ImagePoints project(const Cameras& cams, const JointOrigins& o);
+
+}  // namespace vservo

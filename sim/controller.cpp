@@ -1,0 +1,26 @@
+#include "sim/controller.hpp"
+
+namespace vservo {
+
+void pd_control(const Controller& c, double dt, State& s) {
+  s.e = s.q_des_img - s.q_img;
+  const bool first = s.step == 0;  // no previous image: the difference starts at zero
+  switch (c.edot) {
+    case EdotSource::reference:
+      s.edot = s.ref.qd - s.qd;
+      break;
+    case EdotSource::difference:
+      s.edot = first ? Vec3::Zero() : Vec3((s.e - s.e_prev) / dt);
+      break;
+    case EdotSource::filtered: {
+      const Vec3 raw = first ? Vec3::Zero() : Vec3((s.e - s.e_prev) / dt);
+      const double alpha = dt / (c.filter_tau + dt);
+      s.edot = first ? raw : Vec3(s.edot + alpha * (raw - s.edot));
+      break;
+    }
+  }
+  s.e_prev = s.e;
+  s.tau = c.kp.cwiseProduct(s.e) + c.kd.cwiseProduct(s.edot);
+}
+
+}  // namespace vservo

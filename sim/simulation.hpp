@@ -1,0 +1,46 @@
+#pragma once
+// The step, as the thesis' flow chart (Fig 5.1):
+//   reference -> measure (project, digitise, recover joints) -> control -> dynamics -> integrate
+
+#include <functional>
+#include <string>
+
+#include "sim/metrics.hpp"
+
+namespace vservo {
+
+// t => ref (desired q, qd)
+void stage_reference(const Model& m, State& s);
+// (q, ref.q) => origins, img, q_img, origins_des, img_des, q_des_img
+void stage_measure(const Model& m, State& s);
+// (q_des_img, q_img, ref.qd, qd) => e, edot, tau
+void stage_control(const Model& m, State& s);
+// (q, qd, tau) => qdd
+void stage_dynamics(const Model& m, State& s);
+// (q, qd, qdd, tau) => q, qd, step, t
+void stage_integrate(const Model& m, State& s);
+
+// The state at t = 0: at rest at the desired pose unless the model gives q0, qd0.
+State initial_state(const Model& m);
+
+// Runs the stages up to dynamics: afterwards s holds one consistent row
+// (state, the tau applied over the next step, the qdd it produces).
+void evaluate(const Model& m, State& s);
+
+// An empty string if s is finite and within the divergence bound, else what went wrong.
+std::string check_divergence(const Model& m, const State& s);
+
+struct RunResult {
+  Metrics metrics;
+  long steps = 0;         // steps integrated
+  bool diverged = false;
+  std::string message;    // why it diverged
+};
+
+// Number of steps of the model: round(duration / dt).
+long step_count(const Model& m);
+
+// Runs the model to its duration; on_row sees every log_every-th evaluated step.
+RunResult run(const Model& m, long log_every, const std::function<void(const State&)>& on_row);
+
+}  // namespace vservo

@@ -1,0 +1,81 @@
+#include "sim/trajectory.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/kinematics.hpp"
+
+namespace vservo {
+
+void stroke_triangle(const Robot& r, double s, double& q3, double& dir) {
+  const double L = r.q3_max - r.q3_min;
+  const double phase = std::fmod(s, 2.0 * L);
+  if (phase < L) {
+    q3 = r.q3_min + phase;
+    dir = 1.0;
+  } else {
+    q3 = r.q3_min + 2.0 * L - phase;
+    dir = -1.0;
+  }
+}
+
+namespace {
+
+Reference traj1(const Robot& r, const Traj1& p, double t) {
+  Reference ref;
+  double q3 = 0, dir = 0;
+  stroke_triangle(r, std::abs(p.velocity[2]) * t, q3, dir);
+  ref.q = Vec3(p.velocity[0] * t, p.velocity[1] * t, q3);
+  ref.qd = Vec3(p.velocity[0], p.velocity[1], dir * std::abs(p.velocity[2]));
+  return ref;
+}
+
+Reference traj2(const Traj2& p, double t) {
+  Reference ref;
+  const Vec3& w = p.peak_velocity;
+  const Vec3& n = p.frequency;
+  ref.q = Vec3(w[0] / n[0] * (1.0 - std::cos(n[0] * t)), w[1] / n[1] * (1.0 - std::cos(n[1] * t)),
+               p.d3 - w[2] / n[2] * std::sin(n[2] * t));
+  ref.qd = Vec3(w[0] * std::sin(n[0] * t), w[1] * std::sin(n[1] * t), -w[2] * std::cos(n[2] * t));
+  return ref;
+}
+
+// End point and its velocity on the spiral at time t.
+void spiral(const Robot& r, const Traj3& p, double t, Vec3& x, Vec3& xd) {
+  const double w = p.angular_velocity, h = 0.5 * r.a2;
+  double q3 = 0, dir = 0;
+  stroke_triangle(r, std::abs(p.z_velocity) * t, q3, dir);
+  x = Vec3(r.a1 + h * (1.0 + std::cos(w * t)), h * std::sin(w * t), r.d1 - q3);
+  xd = Vec3(-h * w * std::sin(w * t), h * w * std::cos(w * t), -dir * std::abs(p.z_velocity));
+}
+
+Reference traj3(const Robot& r, const Traj3& p, double t) {
+  Reference ref;
+  Vec3 x, xd;
+  spiral(r, p, t, x, xd);
+  if (!inverse_kinematics(r, x, ref.q))
+    throw std::domain_error("TRAJ3 end point out of reach at t = " + std::to_string(t));
+  // At full extension (q2 = 0) J is singular: take the limit from just after t.
+  constexpr double kSingular = 1e-9;  // |sin q2| below this counts as singular
+  constexpr double kLimitStep = 1e-6;  // s
+  Vec3 qj = ref.q;
+  if (std::abs(std::sin(qj[1])) < kSingular) {
+    spiral(r, p, t + kLimitStep, x, xd);
+    inverse_kinematics(r, x, qj);
+  }
+  const Mat3 J = jacobian(r, qj);
+  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);  // a1 a2 sin q2
+  ref.qd = Vec3((J(1, 1) * xd[0] - J(0, 1) * xd[1]) / det,
+                (J(0, 0) * xd[1] - J(1, 0) * xd[0]) / det, xd[2] / J(2, 2));
+  return ref;
+}
+
+}  // namespace
+
+Reference reference_at(const Robot& r, const Trajectory& traj, double t) {
+  if (const auto* p1 = std::get_if<Traj1>(&traj)) return traj1(r, *p1, t);
+  if (const auto* p2 = std::get_if<Traj2>(&traj)) return traj2(*p2, t);
+  return traj3(r, std::get<Traj3>(traj), t);
+}
+
+}  // namespace vservo

@@ -1,0 +1,20 @@
+#pragma once
+// Desired joint trajectories TRAJ1-3 (model-notes section 4) with their velocities.
+
+#include "sim/model.hpp"
+
+namespace vservo {
+
+struct Reference {
+  Vec3 q;   // desired joints, rad, rad, m
+  Vec3 qd;  // desired joint velocities, rad/s, rad/s, m/s
+};
+
+// t (s) => desired joints and velocities; a Cartesian trajectory goes through the IK
+Reference reference_at(const Robot& r, const Trajectory& traj, double t);
+
+// distance s (m) travelled along the stroke at constant speed => (q3, direction +-1):
+// a triangle wave starting at q3_min going up
+void stroke_triangle(const Robot& r, double s, double& q3, double& dir);
+
+}  // namespace vservo

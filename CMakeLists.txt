@@ -25,6 +25,8 @@ add_library(vservo_sim
 add_library(vservo::sim ALIAS vservo_sim)
 target_include_directories(vservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vservo_sim PUBLIC Eigen3::Eigen PRIVATE vservo_warnings)
+# The engine never reads errno: let the compiler inline sqrt and friends.
+target_compile_options(vservo_sim PRIVATE -fno-math-errno)
 
 # The boundary: scenario files in, CSV and JSON out.
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)

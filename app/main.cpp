@@ -83,6 +83,12 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
   return 0;
 }
 
+int cmd_columns() {
+  for (const vservo::Column& c : vservo::csv_columns())
+    std::printf("%-12s %-24s %s\n", c.name, c.unit, c.what);
+  return 0;
+}
+
 int cmd_validate(const std::string& file, const std::vector<std::string>& sets) {
   const vservo::Scenario sc = vservo::load_scenario(file, sets);
   std::printf("%s: ok (%s, %ld steps)\n", file.c_str(), sc.model.name.c_str(),
@@ -114,10 +120,13 @@ int main(int argc, char** argv) {
   validate->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
       ->allow_extra_args(false);
 
+  CLI::App* columns = app.add_subcommand("columns", "List the CSV columns with their units");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*run) return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet);
+    if (*columns) return cmd_columns();
     return cmd_validate(file, sets);
   } catch (const vservo::cfg::ConfigError& e) {
     std::fprintf(stderr, "vservo-sim: error: %s\n", e.what());

@@ -8,28 +8,29 @@ namespace vservo {
 namespace {
 
 // One column per joint i = 0, 1, 2 from a member expression of the state.
-#define VS_JOINT_COLUMNS(prefix, unit, what, expr)                                     \
-  Column{prefix "1", unit, what, [](const State& s) { constexpr int i = 0; return expr; }}, \
-  Column{prefix "2", unit, what, [](const State& s) { constexpr int i = 1; return expr; }}, \
-  Column{prefix "3", unit, what, [](const State& s) { constexpr int i = 2; return expr; }}
+// Joints 1, 2 are revolute (unit `rev`), joint 3 prismatic (unit `lin`).
+#define VS_JOINT_COLUMNS(prefix, rev, lin, what, expr)                                    \
+  Column{prefix "1", rev, what, [](const State& s) { constexpr int i = 0; return expr; }}, \
+  Column{prefix "2", rev, what, [](const State& s) { constexpr int i = 1; return expr; }}, \
+  Column{prefix "3", lin, what, [](const State& s) { constexpr int i = 2; return expr; }}
 
 #define VS_COLUMN(name, unit, what, expr) \
   Column { name, unit, what, [](const State& s) { return expr; } }
 
 const std::vector<Column> kColumns = {
     VS_COLUMN("t", "s", "time", s.t),
-    VS_JOINT_COLUMNS("q_des", "rad, rad, m", "desired joint value", s.ref.q[i]),
-    VS_JOINT_COLUMNS("qd_des", "rad/s, rad/s, m/s", "desired joint velocity", s.ref.qd[i]),
-    VS_JOINT_COLUMNS("q", "rad, rad, m", "joint value", s.q[i]),
-    VS_JOINT_COLUMNS("qd", "rad/s, rad/s, m/s", "joint velocity", s.qd[i]),
-    VS_JOINT_COLUMNS("qdd", "rad/s^2, rad/s^2, m/s^2",
+    VS_JOINT_COLUMNS("q_des", "rad", "m", "desired joint value", s.ref.q[i]),
+    VS_JOINT_COLUMNS("qd_des", "rad/s", "m/s", "desired joint velocity", s.ref.qd[i]),
+    VS_JOINT_COLUMNS("q", "rad", "m", "joint value", s.q[i]),
+    VS_JOINT_COLUMNS("qd", "rad/s", "m/s", "joint velocity", s.qd[i]),
+    VS_JOINT_COLUMNS("qdd", "rad/s^2", "m/s^2",
                      "joint acceleration produced by tau at (q, qd)", s.qdd[i]),
-    VS_JOINT_COLUMNS("tau", "N m, N m, N", "torque/force applied over the next step", s.tau[i]),
-    VS_JOINT_COLUMNS("e", "rad, rad, m", "image-space error q_des_img - q_img", s.e[i]),
-    VS_JOINT_COLUMNS("edot", "rad/s, rad/s, m/s", "error rate used by the PD law", s.edot[i]),
-    VS_JOINT_COLUMNS("e_true", "rad, rad, m", "true joint error q_des - q", s.ref.q[i] - s.q[i]),
-    VS_JOINT_COLUMNS("q_img", "rad, rad, m", "joint value recovered from the image", s.q_img[i]),
-    VS_JOINT_COLUMNS("q_des_img", "rad, rad, m", "desired joint value through the cameras",
+    VS_JOINT_COLUMNS("tau", "N m", "N", "torque/force applied over the next step", s.tau[i]),
+    VS_JOINT_COLUMNS("e", "rad", "m", "image-space error q_des_img - q_img", s.e[i]),
+    VS_JOINT_COLUMNS("edot", "rad/s", "m/s", "error rate used by the PD law", s.edot[i]),
+    VS_JOINT_COLUMNS("e_true", "rad", "m", "true joint error q_des - q", s.ref.q[i] - s.q[i]),
+    VS_JOINT_COLUMNS("q_img", "rad", "m", "joint value recovered from the image", s.q_img[i]),
+    VS_JOINT_COLUMNS("q_des_img", "rad", "m", "desired joint value through the cameras",
                      s.q_des_img[i]),
     VS_COLUMN("I1", "px", "O1 column, overhead camera", s.img.I1),
     VS_COLUMN("J1", "px", "O1 row, overhead camera", s.img.J1),
@@ -60,6 +61,13 @@ const std::vector<Column>& csv_columns() { return kColumns; }
 
 void append_number(std::string& out, double v) {
   char buf[32];
+  // Whole numbers (pixels, zeros) print as integers: exact, and much faster than Ryu.
+  constexpr double kExactInt = 9007199254740992.0;  // 2^53
+  if (v == std::trunc(v) && std::abs(v) < kExactInt && !(v == 0.0 && std::signbit(v))) {
+    const auto res = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v));
+    out.append(buf, res.ptr);
+    return;
+  }
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, res.ptr);
 }

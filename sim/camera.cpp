@@ -5,7 +5,11 @@
 namespace vservo {
 
 double quantise(double pixels, Rounding rounding) {
-  return rounding == Rounding::floor ? std::floor(pixels) : std::nearbyint(pixels);
+  // Truncation through an integer is exact for any image size and avoids a libm call.
+  const double t = static_cast<double>(static_cast<long long>(pixels));
+  if (rounding == Rounding::floor) return t > pixels ? t - 1.0 : t;
+  const double frac = pixels - t;
+  return frac >= 0.5 ? t + 1.0 : (frac <= -0.5 ? t - 1.0 : t);
 }
 
 ImagePoints project(const Cameras& cams, const JointOrigins& o) {

@@ -12,9 +12,10 @@ struct ImagePoints {
   double I1 = 0, J1 = 0;  // O1, overhead camera
   double I2 = 0, J2 = 0;  // O2, overhead camera
   double K = 0;           // ring mark (z of O3), side camera
+  bool operator==(const ImagePoints&) const = default;
 };
 
-// analog coordinate in pixels => integer pixel
+// analog coordinate in pixels => integer pixel (nearest: ties away from zero)
 double quantise(double pixels, Rounding rounding);
 
 // joint origins (m, B) => digital image coordinates (px)

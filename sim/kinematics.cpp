@@ -20,8 +20,9 @@ bool inverse_kinematics(const Robot& r, const Vec3& p, Vec3& q) {
   const double c2 = (x * x + y * y - r.a1 * r.a1 - r.a2 * r.a2) / (2.0 * r.a1 * r.a2);
   constexpr double kReachSlack = 1e-12;  // rounding at full extension / fold
   if (c2 > 1.0 + kReachSlack || c2 < -1.0 - kReachSlack) return false;
-  const double q2 = std::acos(std::clamp(c2, -1.0, 1.0));
-  const double s2 = std::sin(q2), cc = r.a1 + r.a2 * std::cos(q2);
+  const double c2c = std::clamp(c2, -1.0, 1.0);
+  const double q2 = std::acos(c2c);
+  const double s2 = std::sqrt(1.0 - c2c * c2c), cc = r.a1 + r.a2 * c2c;  // q2 in [0, pi]
   q[0] = std::atan2(r.a2 * s2 * x + cc * y, cc * x - r.a2 * s2 * y);
   q[1] = q2;
   q[2] = r.d1 - p.z();

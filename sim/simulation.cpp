@@ -15,13 +15,19 @@ void stage_reference(const Model& m, State& s) {
 }
 
 void stage_measure(const Model& m, State& s) {
+  // The digital image changes only when a mark crosses a pixel: between crossings the
+  // recovered joints are the same numbers, so they are recomputed only on change.
   s.origins = forward_kinematics(m.robot, s.q);
-  s.img = project(m.cameras, s.origins);
-  s.q_img = joints_from_image(m.robot, m.cameras, s.img, s.step == 0 ? s.q : s.q_img);
+  const ImagePoints img = project(m.cameras, s.origins);
+  if (s.step == 0 || !(img == s.img))
+    s.q_img = joints_from_image(m.robot, m.cameras, img, s.step == 0 ? s.q : s.q_img);
+  s.img = img;
   s.origins_des = forward_kinematics(m.robot, s.ref.q);
-  s.img_des = project(m.cameras, s.origins_des);
-  s.q_des_img =
-      joints_from_image(m.robot, m.cameras, s.img_des, s.step == 0 ? s.ref.q : s.q_des_img);
+  const ImagePoints img_des = project(m.cameras, s.origins_des);
+  if (s.step == 0 || !(img_des == s.img_des))
+    s.q_des_img =
+        joints_from_image(m.robot, m.cameras, img_des, s.step == 0 ? s.ref.q : s.q_des_img);
+  s.img_des = img_des;
 }
 
 void stage_control(const Model& m, State& s) { pd_control(m.controller, m.sim.dt, s); }
@@ -56,7 +62,7 @@ void evaluate(const Model& m, State& s) {
   stage_dynamics(m, s);
 }
 
-std::string check_divergence(const Model& m, const State& s) {
+std::string divergence_message(const Model& m, const State& s) {
   static const char* names[] = {"q1", "q2", "q3", "qd1", "qd2", "qd3"};
   for (int i = 0; i < 6; ++i) {
     const double v = i < 3 ? s.q[i] : s.qd[i - 3];
@@ -69,7 +75,7 @@ std::string check_divergence(const Model& m, const State& s) {
       return os.str();
     }
   }
-  return {};
+  return "simulation diverged";
 }
 
 long step_count(const Model& m) { return std::lround(m.sim.duration / m.sim.dt); }
@@ -84,9 +90,9 @@ RunResult run(const Model& m, long log_every, const std::function<void(const Sta
     if (on_row && k % log_every == 0) on_row(s);
     stage_integrate(m, s);
     ++result.steps;
-    if (std::string why = check_divergence(m, s); !why.empty()) {
+    if (!state_ok(m, s)) {
       result.diverged = true;
-      result.message = std::move(why);
+      result.message = divergence_message(m, s);
       break;
     }
   }

@@ -27,8 +27,13 @@ State initial_state(const Model& m);
 // (state, the tau applied over the next step, the qdd it produces).
 void evaluate(const Model& m, State& s);
 
-// An empty string if s is finite and within the divergence bound, else what went wrong.
-std::string check_divergence(const Model& m, const State& s);
+// Whether s is finite and within the divergence bound.
+inline bool state_ok(const Model& m, const State& s) {
+  return s.q.allFinite() && s.qd.allFinite() && s.qd.cwiseAbs().maxCoeff() <= m.sim.max_velocity;
+}
+
+// What is wrong with a state that is not state_ok().
+std::string divergence_message(const Model& m, const State& s);
 
 struct RunResult {
   Metrics metrics;

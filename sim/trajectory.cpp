@@ -1,5 +1,6 @@
 #include "sim/trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,7 +10,8 @@ namespace vservo {
 
 void stroke_triangle(const Robot& r, double s, double& q3, double& dir) {
   const double L = r.q3_max - r.q3_min;
-  const double phase = std::fmod(s, 2.0 * L);
+  const double period = 2.0 * L;
+  const double phase = s - period * static_cast<double>(static_cast<long long>(s / period));
   if (phase < L) {
     q3 = r.q3_min + phase;
     dir = 1.0;
@@ -55,18 +57,26 @@ Reference traj3(const Robot& r, const Traj3& p, double t) {
   spiral(r, p, t, x, xd);
   if (!inverse_kinematics(r, x, ref.q))
     throw std::domain_error("TRAJ3 end point out of reach at t = " + std::to_string(t));
-  // At full extension (q2 = 0) J is singular: take the limit from just after t.
-  constexpr double kSingular = 1e-9;  // |sin q2| below this counts as singular
+  // Joint rates by differentiating the IK (eqs 4.9-4.12):
+  //   qd2 = -(x xd + y yd) / (a1 a2 sin q2)
+  //   qd1 = [(x yd - y xd) + a2 (a1 cos q2 + a2) qd2] / r^2
+  // At full extension (sin q2 = 0) qd2 is 0/0: take the limit from just after t.
+  constexpr double kSingular = 1e-9;   // |sin q2| below this counts as singular
   constexpr double kLimitStep = 1e-6;  // s
-  Vec3 qj = ref.q;
-  if (std::abs(std::sin(qj[1])) < kSingular) {
+  const auto elbow = [&r](const Vec3& pt, double& r2, double& c2, double& s2) {
+    r2 = pt.x() * pt.x() + pt.y() * pt.y();
+    c2 = std::clamp((r2 - r.a1 * r.a1 - r.a2 * r.a2) / (2.0 * r.a1 * r.a2), -1.0, 1.0);
+    s2 = std::sqrt(1.0 - c2 * c2);
+  };
+  double r2 = 0, c2 = 0, s2 = 0;
+  elbow(x, r2, c2, s2);
+  if (s2 < kSingular) {
     spiral(r, p, t + kLimitStep, x, xd);
-    inverse_kinematics(r, x, qj);
+    elbow(x, r2, c2, s2);
   }
-  const Mat3 J = jacobian(r, qj);
-  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);  // a1 a2 sin q2
-  ref.qd = Vec3((J(1, 1) * xd[0] - J(0, 1) * xd[1]) / det,
-                (J(0, 0) * xd[1] - J(1, 0) * xd[0]) / det, xd[2] / J(2, 2));
+  const double qd2 = -(x.x() * xd.x() + x.y() * xd.y()) / (r.a1 * r.a2 * s2);
+  const double qd1 = ((x.x() * xd.y() - x.y() * xd.x()) + r.a2 * (r.a1 * c2 + r.a2) * qd2) / r2;
+  ref.qd = Vec3(qd1, qd2, -xd.z());
   return ref;
 }
 

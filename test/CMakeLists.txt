@@ -1,0 +1,24 @@
+# Unit tests of the engine (Catch2 v2). Every test_*.cpp in this directory is part of the
+# one executable: to add a test file, create it here (the glob re-runs at build time).
+find_package(Catch2 2 REQUIRED)
+
+file(GLOB VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+
+add_executable(vservo-tests ${VSERVO_TEST_SOURCES})
+target_link_libraries(vservo-tests PRIVATE vservo::sim Catch2::Catch2)
+if(TARGET vservo_io)
+  target_link_libraries(vservo-tests PRIVATE vservo::io)
+endif()
+if(TARGET vservo_warnings)
+  target_link_libraries(vservo-tests PRIVATE vservo_warnings)
+endif()
+
+include(Catch)
+catch_discover_tests(vservo-tests)
+
+# Closed-loop tests read the shipped scenarios.
+target_compile_definitions(vservo-tests PRIVATE VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The binary itself, end to end.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vservo-sim>
+         ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# End-to-end checks of the vservo-sim binary: exit codes, one-line errors, files written
+# (or not), byte-identical reruns. Usage: cli_test.sh VSERVO_SIM SOURCE_DIR
+set -u
+sim=$1; src=$2
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+fails=0; passes=0
+ok()  { passes=$((passes + 1)); }
+bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# --version matches the project version
+v=$("$sim" --version) && [[ $v =~ ^vservo-sim\ [0-9]+\.[0-9]+\.[0-9]+$ ]] && ok || bad "--version: '$v'"
+"$sim" --help >/dev/null && ok || bad "--help exit code"
+
+# A run writes CSV + sidecar under the final names, nothing temporary left behind.
+out=$work/run/t3.csv
+"$sim" run "$src/scenarios/traj3.yaml" --out "$out" --set simulation.duration=0.5 -q && ok || bad "run exit code"
+[ -f "$out" ] && [ -f "${out%.csv}.json" ] && ok || bad "run outputs missing"
+[ "$(head -c 2 "$out")" = "t," ] && ok || bad "CSV header"
+rows=$(($(wc -l < "$out") - 1)); [ "$rows" -eq 625 ] && ok || bad "rows: $rows, want 5000/8"
+ls "$work/run" | grep -q tmp && bad "temporary file left" || ok
+
+# Same scenario, same bytes: CSV and sidecar (run from two folders with the same relative path).
+mkdir -p "$work/a" "$work/b"
+for d in a b; do (cd "$work/$d" && "$sim" run "$src/scenarios/traj3.yaml" --out t3.csv \
+                    --set simulation.duration=0.5 -q); done
+cmp -s "$work/a/t3.csv" "$work/b/t3.csv" && ok || bad "CSV differs between identical runs"
+cmp -s "$work/a/t3.json" "$work/b/t3.json" && ok || bad "sidecar differs between identical runs"
+
+# Bad input: exit 2, one line on stderr naming file and line (or the --set), nothing written.
+printf 'controller:\n  kpp: [1, 2, 3]\n' > "$work/unknown.yaml"
+printf 'robot:\n  masses: [1, -2, 3]\n' > "$work/negative.yaml"
+printf 'simulation:\n  step: [1\n' > "$work/malformed.yaml"
+printf 'simulation:\n  step: fast\n' > "$work/type.yaml"
+check_bad() {  # expected-substring args...
+  local want=$1; shift
+  local dir=$work/bad$RANDOM; mkdir -p "$dir"
+  local err; err=$("$sim" run "$@" --out "$dir/x.csv" 2>&1 >/dev/null); local rc=$?
+  [ $rc -eq 2 ] || { bad "$*: exit $rc, want 2"; return; }
+  [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || { bad "$*: error is not one line: $err"; return; }
+  [[ $err == *"$want"* ]] || { bad "$*: '$err' lacks '$want'"; return; }
+  [ -z "$(ls -A "$dir")" ] || { bad "$*: wrote $(ls "$dir")"; return; }
+  ok
+}
+check_bad "$work/nope.yaml: cannot open file" "$work/nope.yaml"
+check_bad "unknown.yaml:2: controller.kpp: unknown key (did you mean 'controller.kp'?)" "$work/unknown.yaml"
+check_bad "negative.yaml:2: robot.masses[1]: expected a number > 0" "$work/negative.yaml"
+check_bad "malformed.yaml:" "$work/malformed.yaml"
+check_bad "type.yaml:2: simulation.step: expected a number" "$work/type.yaml"
+check_bad "--set simulation.step=0: simulation.step" "$src/scenarios/traj1.yaml" --set simulation.step=0
+check_bad "cameras.overhead.pixel_size" "$src/scenarios/traj1.yaml" --set cameras.overhead.pixel_size=-0.001
+
+# Divergence: exit 3, a clear message, the rows before it kept.
+err=$("$sim" run "$src/scenarios/traj1.yaml" --out "$work/div.csv" -q \
+      --set 'controller.kd=[1e6, 1e6, 1e6]' 2>&1); rc=$?
+[ $rc -eq 3 ] && [[ $err == *diverged* ]] && [ "$(wc -l < "$work/div.csv")" -ge 2 ] && ok || bad "divergence: rc $rc '$err'"
+
+"$sim" validate "$src/scenarios/traj2.yaml" >/dev/null && ok || bad "validate"
+
+echo "$passes passed, $fails failed"
+[ $fails -eq 0 ]

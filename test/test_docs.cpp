@@ -1,0 +1,67 @@
+// The schema page documents every key the loader reads and every CSV column written.
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/csv_writer.hpp"
+#include "io/scenario.hpp"
+
+namespace {
+
+std::string schema_page() {
+  std::ifstream in(std::string(VSERVO_SOURCE_DIR) + "/docs/scenario-schema.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Leaf keys of the resolved parameters, as "section.key" or "section.sub.key".
+void leaves(const nlohmann::json& j, const std::string& path, std::vector<std::string>& out) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string p = path.empty() ? k : path + "." + k;
+    if (v.is_object())
+      leaves(v, p, out);
+    else
+      out.push_back(p);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every CSV column is documented in the schema page", "[docs]") {
+  const std::string doc = schema_page();
+  REQUIRE_FALSE(doc.empty());
+  for (const vservo::Column& c : vservo::csv_columns()) {
+    std::string name = c.name;
+    const bool joint = !name.empty() && name.back() >= '1' && name.back() <= '3' &&
+                       name.rfind("I", 0) != 0 && name.rfind("J", 0) != 0;
+    std::string want = "`";
+    want += joint ? name.substr(0, name.size() - 1) + "1..3" : name;
+    want += '`';
+    INFO(c.name);
+    CHECK(doc.find(want) != std::string::npos);
+  }
+}
+
+TEST_CASE("every scenario key is documented in the schema page", "[docs]") {
+  const std::string doc = schema_page();
+  // All three trajectory types, so that every type's keys are read.
+  for (const char* type : {"traj1", "traj2", "traj3"}) {
+    const vservo::Scenario sc = vservo::scenario_from_text(
+        std::string("trajectory: {type: ") + type + "}\ninitial: {q: [0, 0, 0]}\n", "f.yaml");
+    std::vector<std::string> keys;
+    leaves(sc.resolved, "", keys);
+    for (const std::string& k : keys) {
+      // Documented as `leaf` in its section's table, or `sub.leaf` for camera keys.
+      const auto dot = k.find('.');
+      const std::string in_section = dot == std::string::npos ? k : k.substr(dot + 1);
+      const std::string leaf = k.substr(k.rfind('.') + 1);
+      INFO(k);
+      CHECK((doc.find("`" + in_section + "`") != std::string::npos ||
+             doc.find("`" + leaf + "` (") != std::string::npos));
+    }
+  }
+}

@@ -2,7 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +22,12 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
+constexpr int kExitInterrupted = 130;
+
+// Ctrl-C / kill: stop at the next logged row; the temporary output files are removed.
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted = true; }
+struct Interrupted {};
 
 const char* integrator_name(vservo::Integrator i) {
   switch (i) {
@@ -68,9 +76,14 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
   if (csv.empty()) csv = "runs/" + sc.model.name + ".csv";
 
   vservo::CsvWriter writer(csv);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   const auto t0 = std::chrono::steady_clock::now();
-  const vservo::RunResult r = vservo::run(sc.model, sc.output.log_every,
-                                          [&](const vservo::State& s) { writer.row(s); });
+  const vservo::RunResult r =
+      vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) {
+        if (g_interrupted) throw Interrupted{};
+        writer.row(s);
+      });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writer.commit();
   vservo::write_sidecar(sidecar_path(csv), vservo::sidecar_json(sc, r, csv, writer.rows()));
@@ -128,6 +141,9 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet);
     if (*columns) return cmd_columns();
     return cmd_validate(file, sets);
+  } catch (const Interrupted&) {
+    std::fprintf(stderr, "vservo-sim: interrupted; nothing written\n");
+    return kExitInterrupted;
   } catch (const vservo::cfg::ConfigError& e) {
     std::fprintf(stderr, "vservo-sim: error: %s\n", e.what());
     return kExitBadInput;

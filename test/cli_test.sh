@@ -55,6 +55,12 @@ err=$("$sim" run "$src/scenarios/traj1.yaml" --out "$work/div.csv" -q \
       --set 'controller.kd=[1e6, 1e6, 1e6]' 2>&1); rc=$?
 [ $rc -eq 3 ] && [[ $err == *diverged* ]] && [ "$(wc -l < "$work/div.csv")" -ge 2 ] && ok || bad "divergence: rc $rc '$err'"
 
+# Interrupted: no file under the final name, no temporary left.
+mkdir -p "$work/int"
+"$sim" run "$src/scenarios/traj3.yaml" --out "$work/int/x.csv" -q --set simulation.duration=1000 2>/dev/null &
+pid=$!; sleep 0.3; kill -INT $pid; wait $pid; rc=$?
+[ $rc -eq 130 ] && [ -z "$(ls -A "$work/int")" ] && ok || bad "interrupt: rc $rc, left $(ls "$work/int")"
+
 "$sim" validate "$src/scenarios/traj2.yaml" >/dev/null && ok || bad "validate"
 
 echo "$passes passed, $fails failed"

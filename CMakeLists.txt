@@ -21,7 +21,8 @@ target_compile_options(vservo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 # The engine: model, stages, step. No YAML, no files, no printing.
 add_library(vservo_sim
   sim/kinematics.cpp sim/dynamics.cpp sim/camera.cpp sim/measurement.cpp
-  sim/trajectory.cpp sim/controller.cpp sim/integrator.cpp sim/simulation.cpp sim/metrics.cpp)
+  sim/trajectory.cpp sim/controller.cpp sim/integrator.cpp sim/simulation.cpp sim/metrics.cpp
+  sim/errors.cpp)
 add_library(vservo::sim ALIAS vservo_sim)
 target_include_directories(vservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vservo_sim PUBLIC Eigen3::Eigen PRIVATE vservo_warnings)

@@ -47,7 +47,7 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
   const vservo::Model& m = sc.model;
   const vservo::Metrics& mt = r.metrics;
   std::printf("%s (%s, seed %llu)\n", m.name.c_str(), sc.source.c_str(),
-              static_cast<unsigned long long>(sc.seed));
+              static_cast<unsigned long long>(sc.model.seed));
   std::printf("  %ld steps of %g s (%s), %g s simulated; wall %.3f s, %.3g steps/s\n", r.steps,
               m.sim.dt, integrator_name(m.sim.integrator),
               static_cast<double>(r.steps) * m.sim.dt, wall,
@@ -57,9 +57,12 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
   print_row("RMS e (image)", "rad, rad, m", mt.rms_e());
   print_row("max |e_true|", "rad, rad, m", mt.max_abs_e_true);
   char label[64];
-  std::snprintf(label, sizeof label, "max |e_true|, t >= %g s", m.metrics_transient);
+  std::snprintf(label, sizeof label, "max |e_true|, t >= %g s", m.metrics.transient);
   print_row(label, "rad, rad, m", mt.max_abs_e_true_after);
   print_row("peak |tau|", "N m, N m, N", mt.max_abs_tau);
+  std::snprintf(label, sizeof label, "settling time (band)");
+  print_row(label, "s (nan: not settled)", mt.settling_time());
+  if (m.limits.torque_enabled) print_row("time saturated", "s", mt.saturated_time());
   if (!csv.empty()) std::printf("  wrote %s (%ld rows) and its .json sidecar\n", csv.c_str(), rows);
 }
 

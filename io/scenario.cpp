@@ -252,8 +252,63 @@ Cameras read_cameras(Reader r) {
     s.rounding = c.choice("rounding", s.rounding, kRounding);
     c.finish();
   }
+  cams.joint2 = r.choice("joint2", cams.joint2,
+                         {{"directions", Joint2From::directions},
+                          {"inverse_kinematics", Joint2From::inverse_kinematics}});
   r.finish();
   return cams;
+}
+
+Errors read_errors(Reader r) {
+  Errors e;
+  {
+    Reader c = r.section("image_noise");
+    ImageNoise& n = e.image_noise;
+    n.enabled = c.boolean("enabled", n.enabled);
+    n.in_pixels = c.choice("unit", true, {{"px", true}, {"m", false}});
+    constexpr double kDefaultMaxPx = 0.5;     // thesis: "maximum 0.5 mm/pixel", read as px
+    constexpr double kDefaultMaxM = 0.0005;   // the same read as object-space metres
+    n.max = c.number("max", n.in_pixels ? kDefaultMaxPx : kDefaultMaxM, kPositive);
+    n.sigma = c.number("sigma", n.max / 3.0, kPositive);
+    c.finish();
+  }
+  {
+    Reader c = r.section("link_length");
+    LinkLengthError& l = e.link_length;
+    l.enabled = c.boolean("enabled", l.enabled);
+    l.max = c.number("max", l.max, kPositive);
+    l.sigma = c.number("sigma", l.max / 3.0, kPositive);
+    l.redraw_period = c.number("redraw_period", l.redraw_period, kNonNegative);
+    c.finish();
+  }
+  {
+    Reader c = r.section("disturbance");
+    Disturbance& d = e.disturbance;
+    d.amplitude = c.vector<3>("amplitude", d.amplitude);
+    d.frequency = c.vector<3>("frequency", d.frequency, kNonNegative);
+    d.phase = c.vector<3>("phase", d.phase);
+    c.finish();
+  }
+  r.finish();
+  return e;
+}
+
+Limits read_limits(Reader r) {
+  Limits lim;
+  {
+    Reader c = r.section("velocity");
+    lim.velocity_enabled = c.boolean("enabled", lim.velocity_enabled);
+    lim.velocity = c.vector<3>("max", lim.velocity, kPositive);
+    c.finish();
+  }
+  {
+    Reader c = r.section("torque");
+    lim.torque_enabled = c.boolean("enabled", lim.torque_enabled);
+    lim.torque = c.vector<3>("max", lim.torque, kPositive);
+    c.finish();
+  }
+  r.finish();
+  return lim;
 }
 
 Controller read_controller(Reader r) {
@@ -324,11 +379,13 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   const std::string stem = std::filesystem::path(source).stem().string();
   sc.model.name = top.text("name", stem.empty() ? "scenario" : stem);
   top.text("description", "");
-  sc.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
+  sc.model.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
   sc.model.robot = read_robot(top.section("robot"));
   sc.model.cameras = read_cameras(top.section("cameras"));
   sc.model.controller = read_controller(top.section("controller"));
   sc.model.trajectory = read_trajectory(top.section("trajectory"));
+  sc.model.errors = read_errors(top.section("errors"));
+  sc.model.limits = read_limits(top.section("limits"));
   sc.model.sim = read_simulation(top.section("simulation"));
   if (top.has("initial")) {
     Reader ini = top.section("initial");
@@ -345,7 +402,9 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   }
   {
     Reader met = top.section("metrics");
-    sc.model.metrics_transient = met.number("transient", sc.model.metrics_transient, kNonNegative);
+    MetricsConfig& mc = sc.model.metrics;
+    mc.transient = met.number("transient", mc.transient, kNonNegative);
+    mc.settling_band = met.vector<3>("settling_band", mc.settling_band, kPositive);
     met.finish();
   }
   top.finish();

@@ -23,7 +23,6 @@ struct OutputConfig {
 struct Scenario {
   Model model;
   OutputConfig output;
-  std::uint64_t seed = 1;
   std::string source;       // the scenario file as given
   nlohmann::json resolved;  // every parameter as used, defaults included (for the sidecar)
 };

@@ -1,5 +1,7 @@
 #include "io/sidecar.hpp"
 
+#include <cmath>
+
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/version.hpp"
@@ -7,7 +9,11 @@
 namespace vservo {
 
 namespace {
-std::vector<double> arr(const Vec3& v) { return {v[0], v[1], v[2]}; }
+nlohmann::json arr(const Vec3& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) a.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nullptr);
+  return a;
+}
 }  // namespace
 
 nlohmann::json metrics_json(const RunResult& r) {
@@ -21,6 +27,8 @@ nlohmann::json metrics_json(const RunResult& r) {
       {"max_abs_e_true", arr(m.max_abs_e_true)},
       {"max_abs_e_true_after_transient", arr(m.max_abs_e_true_after)},
       {"peak_abs_tau", arr(m.max_abs_tau)},
+      {"settling_time", arr(m.settling_time())},
+      {"saturated_time", arr(m.saturated_time())},
   };
 }
 
@@ -34,7 +42,7 @@ nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::s
       {"version", kVersion},
       {"scenario", sc.model.name},
       {"source", sc.source},
-      {"seed", sc.seed},
+      {"seed", sc.model.seed},
       {"csv", csv_path},
       {"rows", rows},
       {"metrics", metrics_json(r)},

@@ -12,16 +12,18 @@ double quantise(double pixels, Rounding rounding) {
   return frac >= 0.5 ? t + 1.0 : (frac <= -0.5 ? t - 1.0 : t);
 }
 
-ImagePoints project(const Cameras& cams, const JointOrigins& o) {
+ImagePoints project(const Cameras& cams, const JointOrigins& o, const ImagePoints* noise) {
   const OverheadCamera& c1 = cams.overhead;
   const SideCamera& c2 = cams.side;
   const double inv_p = 1.0 / c1.pixel_size;
+  static const ImagePoints kNone{};
+  const ImagePoints& n = noise ? *noise : kNone;
   ImagePoints ip;
-  ip.I1 = c1.I0 + quantise(o.O1.x() * inv_p, c1.rounding);
-  ip.J1 = c1.J0 + quantise(o.O1.y() * inv_p, c1.rounding);
-  ip.I2 = c1.I0 + quantise(o.O2.x() * inv_p, c1.rounding);
-  ip.J2 = c1.J0 + quantise(o.O2.y() * inv_p, c1.rounding);
-  ip.K = c2.K0 + quantise(o.O3.z() / c2.pixel_size, c2.rounding);
+  ip.I1 = c1.I0 + quantise(o.O1.x() * inv_p + n.I1, c1.rounding);
+  ip.J1 = c1.J0 + quantise(o.O1.y() * inv_p + n.J1, c1.rounding);
+  ip.I2 = c1.I0 + quantise(o.O2.x() * inv_p + n.I2, c1.rounding);
+  ip.J2 = c1.J0 + quantise(o.O2.y() * inv_p + n.J2, c1.rounding);
+  ip.K = c2.K0 + quantise(o.O3.z() / c2.pixel_size + n.K, c2.rounding);
   return ip;
 }
 

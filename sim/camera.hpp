@@ -18,7 +18,8 @@ struct ImagePoints {
 // analog coordinate in pixels => integer pixel (nearest: ties away from zero)
 double quantise(double pixels, Rounding rounding);
 
-// joint origins (m, B) => digital image coordinates (px)
-ImagePoints project(const Cameras& cams, const JointOrigins& o);
+// joint origins (m, B) => digital image coordinates (px); `noise` (px, optional) is added to
+// the analog coordinates before digitisation
+ImagePoints project(const Cameras& cams, const JointOrigins& o, const ImagePoints* noise = nullptr);
 
 }  // namespace vservo

@@ -2,7 +2,7 @@
 
 namespace vservo {
 
-void pd_control(const Controller& c, double dt, State& s) {
+void pd_control(const Controller& c, const Limits& lim, double dt, State& s) {
   s.e = s.q_des_img - s.q_img;
   const bool first = s.step == 0;  // no previous image: the difference starts at zero
   switch (c.edot) {
@@ -20,7 +20,9 @@ void pd_control(const Controller& c, double dt, State& s) {
     }
   }
   s.e_prev = s.e;
-  s.tau = c.kp.cwiseProduct(s.e) + c.kd.cwiseProduct(s.edot);
+  s.tau_cmd = c.kp.cwiseProduct(s.e) + c.kd.cwiseProduct(s.edot);
+  s.tau = lim.torque_enabled ? Vec3(s.tau_cmd.cwiseMax(-lim.torque).cwiseMin(lim.torque))
+                             : s.tau_cmd;
 }
 
 }  // namespace vservo

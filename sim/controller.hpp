@@ -1,11 +1,12 @@
 #pragma once
-// Independent-joint PD on image-space errors (model-notes section 3): tau = Kp e + Kd edot.
+// Independent-joint PD on image-space errors (model-notes section 3): tau = Kp e + Kd edot,
+// saturated at the torque limits when they are on.
 
 #include "sim/state.hpp"
 
 namespace vservo {
 
-// (q_des_img, q_img, ref.qd, qd, e_prev, edot) => e, edot, e_prev, tau
-void pd_control(const Controller& c, double dt, State& s);
+// (q_des_img, q_img, ref.qd, qd, e_prev, edot) => e, edot, e_prev, tau_cmd, tau
+void pd_control(const Controller& c, const Limits& lim, double dt, State& s);
 
 }  // namespace vservo

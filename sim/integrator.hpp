@@ -1,14 +1,16 @@
 #pragma once
-// One time step of the joint state with tau held over the step (zero-order hold).
+// One time step of the joint state with tau held over the step (zero-order hold). With velocity
+// limits on, the integrated velocity is clamped (before the position update in semi-implicit
+// Euler, after the step otherwise): the joint cannot move faster.
 
 #include "sim/state.hpp"
 
 namespace vservo {
 
-// (q, qd, qdd, tau) => q, qd after dt.
+// (q, qd, qdd, tau + tau_dist) => q, qd after dt.
 //   semi-implicit Euler (thesis): qd += qdd dt, then q += qd dt
 //   explicit Euler:               q += qd dt,  qd += qdd dt
 //   RK4: classical 4-stage on (q, qd) with qdd = M^-1 (tau - N - F)
-void integrate(const Robot& r, Integrator method, double dt, State& s);
+void integrate(const Robot& r, Integrator method, const Limits& lim, double dt, State& s);
 
 }  // namespace vservo

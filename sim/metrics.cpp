@@ -1,5 +1,7 @@
 #include "sim/metrics.hpp"
 
+#include <limits>
+
 namespace vservo {
 
 Vec3 Metrics::rms_e() const {
@@ -7,14 +9,37 @@ Vec3 Metrics::rms_e() const {
   return (sum_sq_e / static_cast<double>(samples)).cwiseSqrt();
 }
 
-void accumulate(Metrics& m, const State& s, double transient) {
+Vec3 Metrics::settling_time() const {
+  Vec3 ts;
+  for (int i = 0; i < 3; ++i) {
+    if (last_outside[i] < 0.0)
+      ts[i] = 0.0;
+    else if (last_outside[i] >= t_last)
+      ts[i] = std::numeric_limits<double>::quiet_NaN();
+    else
+      ts[i] = last_outside[i] + dt;
+  }
+  return ts;
+}
+
+Vec3 Metrics::saturated_time() const { return saturated_steps * dt; }
+
+void accumulate(Metrics& m, const Model& model, const State& s) {
   ++m.samples;
+  m.dt = model.sim.dt;
+  m.t_last = s.t;
   m.max_abs_e = m.max_abs_e.cwiseMax(s.e.cwiseAbs());
   m.sum_sq_e += s.e.cwiseAbs2();
   const Vec3 e_true = (s.ref.q - s.q).cwiseAbs();
   m.max_abs_e_true = m.max_abs_e_true.cwiseMax(e_true);
-  if (s.t >= transient) m.max_abs_e_true_after = m.max_abs_e_true_after.cwiseMax(e_true);
+  if (s.t >= model.metrics.transient)
+    m.max_abs_e_true_after = m.max_abs_e_true_after.cwiseMax(e_true);
   m.max_abs_tau = m.max_abs_tau.cwiseMax(s.tau.cwiseAbs());
+  for (int i = 0; i < 3; ++i) {
+    if (e_true[i] > model.metrics.settling_band[i]) m.last_outside[i] = s.t;
+    if (model.limits.torque_enabled && std::abs(s.tau_cmd[i]) > model.limits.torque[i])
+      m.saturated_steps[i] += 1.0;
+  }
 }
 
 }  // namespace vservo

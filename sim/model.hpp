@@ -3,6 +3,7 @@
 // Plain structs with in-class defaults (the thesis' values, model-notes.md); the scenario
 // loader fills them, nothing in the engine changes them during a run.
 
+#include <cstdint>
 #include <string>
 #include <variant>
 
@@ -42,9 +43,16 @@ struct SideCamera {
   Rounding rounding = Rounding::nearest;
 };
 
+// How joint 2 is recovered from the overhead image.
+enum class Joint2From {
+  directions,          // q2 = theta1 - phi: directions of O1 and of link 2 (no lengths needed)
+  inverse_kinematics,  // q2 = +acos((|O2|^2 - a1^2 - a2^2) / (2 a1 a2)), nominal lengths
+};
+
 struct Cameras {
   OverheadCamera overhead;
   SideCamera side;
+  Joint2From joint2 = Joint2From::directions;
 };
 
 // How the controller gets edot.
@@ -94,14 +102,59 @@ struct Simulation {
   Vec3 qd0 = Vec3::Zero();      // rad/s, rad/s, m/s
 };
 
+// Error inputs (thesis 5.5.2-5.5.4), all off by default. Random draws come from streams
+// seeded by the scenario's seed, one stream per source.
+struct ImageNoise {
+  bool enabled = false;
+  bool in_pixels = true;  // true: sigma, max in px of each camera; false: in m of object space
+  double max = 0.5;       // clip |n| <= max (px or m)
+  double sigma = 0.5 / 3.0;  // standard deviation (px or m)
+};
+
+struct LinkLengthError {
+  bool enabled = false;
+  double max = 0.002;          // clip, m
+  double sigma = 0.002 / 3.0;  // m
+  double redraw_period = 0.0;  // s; 0: drawn once per run
+};
+
+// tau_dist_i = A_i cos(w_i t + phase_i), added to the applied joint torques/forces.
+struct Disturbance {
+  Vec3 amplitude = Vec3::Zero();  // N m, N m, N
+  Vec3 frequency{5.0, 5.0, 5.0};  // w, rad/s
+  Vec3 phase = Vec3::Zero();      // rad
+};
+
+struct Errors {
+  ImageNoise image_noise;
+  LinkLengthError link_length;
+  Disturbance disturbance;
+};
+
+// Actuator limits (thesis 5.5.5-5.5.6), off by default.
+struct Limits {
+  bool velocity_enabled = false;
+  Vec3 velocity{6.0, 6.0, 1.5};  // |qd| bound, rad/s, rad/s, m/s (joint 3: a choice)
+  bool torque_enabled = false;
+  Vec3 torque{100.0, 100.0, 100.0};  // |tau| bound, N m, N m, N
+};
+
+struct MetricsConfig {
+  double transient = 0.5;  // s, start-up excluded from the "after transient" maxima
+  Vec3 settling_band{0.003, 0.003, 0.003};  // |e_true| band for settling time, rad, rad, m
+};
+
 struct Model {
   std::string name;
-  Robot robot;
+  Robot robot;  // nominal robot: the desired image; the true robot differs by Errors
   Cameras cameras;
   Controller controller;
   Trajectory trajectory = Traj1{};
+  Errors errors;
+  Limits limits;
   Simulation sim;
-  double metrics_transient = 0.5;  // s, start-up excluded from the "after transient" maxima
+  MetricsConfig metrics;
+  std::uint64_t seed = 1;  // every random draw of the run derives from it
 };
 
 }  // namespace vservo

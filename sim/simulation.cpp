@@ -1,10 +1,12 @@
 #include "sim/simulation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
+#include "sim/errors.hpp"
 #include "sim/integrator.hpp"
 #include "sim/measurement.hpp"
 
@@ -14,11 +16,23 @@ void stage_reference(const Model& m, State& s) {
   s.ref = reference_at(m.robot, m.trajectory, s.t);
 }
 
+void stage_robot(const Model& m, State& s) {
+  const LinkLengthError& le = m.errors.link_length;
+  if (!le.enabled || s.t < s.next_link_draw) return;
+  s.robot = draw_link_lengths(le, m.robot, s.rng_link);
+  s.next_link_draw = le.redraw_period > 0.0 ? s.t + le.redraw_period
+                                            : std::numeric_limits<double>::infinity();
+}
+
 void stage_measure(const Model& m, State& s) {
   // The digital image changes only when a mark crosses a pixel: between crossings the
   // recovered joints are the same numbers, so they are recomputed only on change.
-  s.origins = forward_kinematics(m.robot, s.q);
-  const ImagePoints img = project(m.cameras, s.origins);
+  // The cameras see the true robot; the desired image is drawn with the nominal one.
+  s.origins = forward_kinematics(s.robot, s.q);
+  ImagePoints noise;
+  const bool noisy = m.errors.image_noise.enabled;
+  if (noisy) noise = draw_image_noise(m.errors.image_noise, m.cameras, s.rng_image);
+  const ImagePoints img = project(m.cameras, s.origins, noisy ? &noise : nullptr);
   if (s.step == 0 || !(img == s.img))
     s.q_img = joints_from_image(m.robot, m.cameras, img, s.step == 0 ? s.q : s.q_img);
   s.img = img;
@@ -30,14 +44,17 @@ void stage_measure(const Model& m, State& s) {
   s.img_des = img_des;
 }
 
-void stage_control(const Model& m, State& s) { pd_control(m.controller, m.sim.dt, s); }
+void stage_control(const Model& m, State& s) {
+  pd_control(m.controller, m.limits, m.sim.dt, s);
+}
 
 void stage_dynamics(const Model& m, State& s) {
-  s.qdd = forward_dynamics(m.robot, s.q, s.qd, s.tau);
+  s.tau_dist = disturbance_at(m.errors.disturbance, s.t);
+  s.qdd = forward_dynamics(s.robot, s.q, s.qd, s.tau + s.tau_dist);
 }
 
 void stage_integrate(const Model& m, State& s) {
-  integrate(m.robot, m.sim.integrator, m.sim.dt, s);
+  integrate(s.robot, m.sim.integrator, m.limits, m.sim.dt, s);
   ++s.step;
   s.t = static_cast<double>(s.step) * m.sim.dt;
 }
@@ -51,12 +68,15 @@ State initial_state(const Model& m) {
     s.q = reference_at(m.robot, m.trajectory, 0.0).q;
     s.qd = Vec3::Zero();
   }
-  s.e_prev = s.edot = s.tau = s.qdd = Vec3::Zero();
+  s.robot = m.robot;
+  s.rng_image = Rng(m.seed, Stream::image_noise);
+  s.rng_link = Rng(m.seed, Stream::link_length);
   return s;
 }
 
 void evaluate(const Model& m, State& s) {
   stage_reference(m, s);
+  stage_robot(m, s);
   stage_measure(m, s);
   stage_control(m, s);
   stage_dynamics(m, s);
@@ -86,7 +106,7 @@ RunResult run(const Model& m, long log_every, const std::function<void(const Sta
   const long n = step_count(m);
   for (long k = 0; k < n; ++k) {
     evaluate(m, s);
-    accumulate(result.metrics, s, m.metrics_transient);
+    accumulate(result.metrics, m, s);
     if (on_row && k % log_every == 0) on_row(s);
     stage_integrate(m, s);
     ++result.steps;

@@ -1,6 +1,7 @@
 #pragma once
 // The step, as the thesis' flow chart (Fig 5.1):
-//   reference -> measure (project, digitise, recover joints) -> control -> dynamics -> integrate
+//   reference -> robot (link-length error) -> measure (project, noise, digitise, recover
+//   joints) -> control (PD, saturation) -> dynamics (disturbance) -> integrate (velocity limits)
 
 #include <functional>
 #include <string>
@@ -11,13 +12,15 @@ namespace vservo {
 
 // t => ref (desired q, qd)
 void stage_reference(const Model& m, State& s);
-// (q, ref.q) => origins, img, q_img, origins_des, img_des, q_des_img
+// (t, rng_link) => robot: the true robot, lengths redrawn when due
+void stage_robot(const Model& m, State& s);
+// (q, robot, ref.q, rng_image) => origins, img, q_img, origins_des, img_des, q_des_img
 void stage_measure(const Model& m, State& s);
-// (q_des_img, q_img, ref.qd, qd) => e, edot, tau
+// (q_des_img, q_img, ref.qd, qd) => e, edot, tau_cmd, tau
 void stage_control(const Model& m, State& s);
-// (q, qd, tau) => qdd
+// (q, qd, tau, t, robot) => tau_dist, qdd
 void stage_dynamics(const Model& m, State& s);
-// (q, qd, qdd, tau) => q, qd, step, t
+// (q, qd, qdd, tau, tau_dist, robot) => q, qd, step, t
 void stage_integrate(const Model& m, State& s);
 
 // The state at t = 0: at rest at the desired pose unless the model gives q0, qd0.

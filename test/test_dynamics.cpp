@@ -240,7 +240,7 @@ double energy_drift(const Robot& r, vservo::Integrator method, double dt, double
   const long steps = std::lround(duration / dt);
   for (long k = 0; k < steps; ++k) {
     s.qdd = vservo::forward_dynamics(r, s.q, s.qd, s.tau);
-    vservo::integrate(r, method, dt, s);
+    vservo::integrate(r, method, vservo::Limits{}, dt, s);
     drift = std::max(drift, std::abs(vservo::mechanical_energy(r, s.q, s.qd) - e0));
   }
   return drift;

@@ -43,7 +43,7 @@ TEST_CASE("semi-implicit Euler updates the velocity first then the position", "[
   // by hand, dt = 0.01: qd = (1, -2, 0.5) + 0.01 (10, 20, -30) = (1.1, -1.8, 0.2)
   //                      q  = (0.1, 0.2, 0.3) + 0.01 (1.1, -1.8, 0.2) = (0.111, 0.182, 0.302)
   State s = hand_state();
-  vservo::integrate(Robot{}, Integrator::semi_implicit_euler, 0.01, s);
+  vservo::integrate(Robot{}, Integrator::semi_implicit_euler, vservo::Limits{}, 0.01, s);
   CHECK(s.qd[0] == Approx(1.1).margin(kStepTol));
   CHECK(s.qd[1] == Approx(-1.8).margin(kStepTol));
   CHECK(s.qd[2] == Approx(0.2).margin(kStepTol));
@@ -56,7 +56,7 @@ TEST_CASE("explicit Euler updates the position first then the velocity", "[integ
   // by hand, dt = 0.01: q  = (0.1, 0.2, 0.3) + 0.01 (1, -2, 0.5) = (0.11, 0.18, 0.305)
   //                      qd = (1, -2, 0.5) + 0.01 (10, 20, -30) = (1.1, -1.8, 0.2)
   State s = hand_state();
-  vservo::integrate(Robot{}, Integrator::explicit_euler, 0.01, s);
+  vservo::integrate(Robot{}, Integrator::explicit_euler, vservo::Limits{}, 0.01, s);
   CHECK(s.q[0] == Approx(0.11).margin(kStepTol));
   CHECK(s.q[1] == Approx(0.18).margin(kStepTol));
   CHECK(s.q[2] == Approx(0.305).margin(kStepTol));
@@ -86,7 +86,7 @@ TEST_CASE("the Euler schemes follow their closed forms under constant accelerati
     s.tau = Vec3(0.0, 0.0, kF);
     for (long k = 1; k <= kSteps; ++k) {
       s.qdd = vservo::forward_dynamics(r, s.q, s.qd, s.tau);
-      vservo::integrate(r, method, kDt, s);
+      vservo::integrate(r, method, vservo::Limits{}, kDt, s);
     }
     const double k = static_cast<double>(kSteps);
     const double extra = method == Integrator::semi_implicit_euler ? k * (k + 1) : k * (k - 1);
@@ -115,7 +115,7 @@ TEST_CASE("RK4 moves the prismatic joint exactly under a constant force", "[inte
     s.tau = Vec3(0.0, 0.0, kF);
     for (long k = 1; k <= kSteps; ++k) {
       s.qdd = vservo::forward_dynamics(r, s.q, s.qd, s.tau);
-      vservo::integrate(r, Integrator::rk4, kDt, s);
+      vservo::integrate(r, Integrator::rk4, vservo::Limits{}, kDt, s);
       const double t = static_cast<double>(k) * kDt;
       INFO("g = " << g << "  t = " << t);
       REQUIRE(s.q[2] == Approx(kQ30 + kQd30 * t + 0.5 * a * t * t).margin(kTol));
@@ -141,7 +141,7 @@ TEST_CASE("RK4 is fourth-order accurate on the coupled revolute joints", "[integ
     const long n = std::lround(0.5 / dt);
     for (long k = 0; k < n; ++k) {
       s.qdd = vservo::forward_dynamics(r, s.q, s.qd, s.tau);
-      vservo::integrate(r, Integrator::rk4, dt, s);
+      vservo::integrate(r, Integrator::rk4, vservo::Limits{}, dt, s);
     }
     return s.q;
   };

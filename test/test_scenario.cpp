@@ -69,7 +69,7 @@ output: {log_every: 3, file: out.csv}
 )",
                                                          "custom.yaml");
   const vservo::Model& m = sc.model;
-  CHECK(sc.seed == 42);
+  CHECK(sc.model.seed == 42);
   CHECK(m.robot.a1 == 0.5);
   CHECK(m.robot.a2 == 0.3);
   CHECK_FALSE(m.robot.friction_enabled);

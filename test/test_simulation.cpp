@@ -78,9 +78,9 @@ TEST_CASE("every row holds its state, the torque applied and the acceleration it
   constexpr double kRel = 1e-9;  // the same arithmetic in another order
   for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
     const vservo::State& s = rows[k];
-    // tau = M qdd + N + F, independently of how qdd was obtained.
-    const vservo::Vec3 tau = vservo::inverse_dynamics(m.robot, s.q, s.qd, s.qdd);
-    REQUIRE((tau - s.tau).norm() <= kRel * (1.0 + s.tau.norm()));
+    // tau + tau_dist = M qdd + N + F, independently of how qdd was obtained.
+    const vservo::Vec3 tau = vservo::inverse_dynamics(s.robot, s.q, s.qd, s.qdd);
+    REQUIRE((tau - s.tau - s.tau_dist).norm() <= kRel * (1.0 + s.tau.norm()));
     // The next row follows by semi-implicit Euler from this one.
     const vservo::Vec3 qd_next = s.qd + s.qdd * m.sim.dt;
     const vservo::Vec3 q_next = s.q + qd_next * m.sim.dt;

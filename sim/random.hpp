@@ -1,13 +1,12 @@
 #pragma once
-// Reproducible random draws: std::mt19937_64 (its output sequence is fixed by the standard)
-// and a Box-Muller normal written here, so the same seed gives the same numbers with any
-// standard library. Each error source has its own stream, so switching one source on does not
-// shift the draws of another.
+// Reproducible random draws: xoshiro256** (32 bytes of state, so a State stays cheap to copy)
+// and a Box-Muller normal, both written here, so the same seed gives the same numbers with
+// any standard library. Each error source has its own stream, so switching one source on does
+// not shift the draws of another.
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <random>
 
 namespace vservo {
 
@@ -24,12 +23,26 @@ enum class Stream : std::uint64_t { image_noise = 1, link_length = 2 };
 class Rng {
  public:
   Rng() = default;
-  Rng(std::uint64_t seed, Stream s) : eng_(stream_seed(seed, static_cast<std::uint64_t>(s))) {}
+  Rng(std::uint64_t seed, Stream s) {
+    std::uint64_t x = stream_seed(seed, static_cast<std::uint64_t>(s));
+    for (auto& w : s_) w = x = stream_seed(x, 0);  // never all zero
+  }
+
+  // xoshiro256** (Blackman and Vigna, 2018)
+  std::uint64_t next() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
 
   // Uniform in (0, 1]: never 0, so log() below is finite.
-  double uniform() {
-    return (static_cast<double>(eng_() >> 11) + 1.0) * 0x1.0p-53;
-  }
+  double uniform() { return (static_cast<double>(next() >> 11) + 1.0) * 0x1.0p-53; }
 
   // Standard normal (Box-Muller, both values used).
   double normal() {
@@ -51,7 +64,8 @@ class Rng {
   }
 
  private:
-  std::mt19937_64 eng_;
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t s_[4] = {1, 2, 3, 4};
   double spare_ = 0.0;
   bool has_spare_ = false;
 };

@@ -32,11 +32,12 @@ target_compile_options(vservo_sim PRIVATE -fno-math-errno)
 # The boundary: scenario files in, CSV and JSON out.
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
-            io/sidecar.cpp)
+            io/sidecar.cpp io/sweep.cpp)
 add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(vservo_io PUBLIC vservo::sim nlohmann_json::nlohmann_json
+find_package(Threads REQUIRED)
+target_link_libraries(vservo_io PUBLIC vservo::sim nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE yaml-cpp vservo_warnings)
 
 add_executable(vservo-sim app/main.cpp)

@@ -9,12 +9,15 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
 #include "io/csv_writer.hpp"
 #include "io/scenario.hpp"
 #include "io/sidecar.hpp"
+#include "io/sweep.hpp"
 #include "io/version.hpp"
 #include "sim/simulation.hpp"
 
@@ -99,6 +102,76 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
   return 0;
 }
 
+struct SweepArgs {
+  std::string file;
+  std::vector<std::string> grids, ranges, sets;
+  long seeds = 0;  // 0: from the sweep file, else 1
+  int jobs = 0;
+  std::string out, shard;
+  bool keep_traces = false, resume = false, quiet = false;
+};
+
+int cmd_sweep(const SweepArgs& a) {
+  vservo::SweepSpec spec;
+  if (vservo::is_sweep_file(a.file)) {
+    spec = vservo::load_sweep_file(a.file);
+  } else {
+    spec.scenario = a.file;
+  }
+  for (const auto& s : a.sets) spec.sets.push_back(s);
+  for (const auto& g : a.grids) spec.axes.push_back(vservo::parse_grid(g));
+  for (const auto& r : a.ranges) spec.axes.push_back(vservo::parse_range(r));
+  if (a.seeds > 0) spec.seeds = a.seeds;
+  if (!a.shard.empty()) vservo::parse_shard(a.shard, spec.shard, spec.shards);
+  spec.keep_traces = a.keep_traces;
+  const vservo::Sweep sweep(spec);  // every run decoded: bad input stops here
+  const std::string dir = a.out.empty() ? "runs/sweep_" + sweep.scenario_of(0).model.name : a.out;
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const bool tty = ::isatty(STDERR_FILENO);
+  double last_plain = 0;
+  const auto progress = [&](const vservo::SweepProgress& p) {
+    if (a.quiet || p.total == 0) return;
+    const double rate = p.elapsed > 0 ? static_cast<double>(p.done) / p.elapsed : 0;
+    const double eta = rate > 0 ? static_cast<double>(p.total - p.done) / rate : 0;
+    if (tty) {
+      std::fprintf(stderr, "\r  %ld/%ld runs, %.1f runs/s, ETA %.0f s   ", p.done, p.total, rate, eta);
+      if (p.done == p.total) std::fputc('\n', stderr);
+    } else if (p.elapsed - last_plain >= 5.0 || p.done == p.total) {
+      last_plain = p.elapsed;
+      std::fprintf(stderr, "sweep: %ld/%ld runs, %.1f runs/s, ETA %.0f s\n", p.done, p.total, rate, eta);
+    }
+  };
+  const vservo::SweepOutcome o =
+      vservo::run_sweep(sweep, dir, a.jobs, a.resume, &g_interrupted, progress);
+  const long shard_runs = static_cast<long>(sweep.runs().size());
+  if (!a.quiet) {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    std::printf("sweep %s: %ld runs (%ld of %ld in this shard %d/%d), %ld skipped as done, %ld diverged\n",
+                spec.scenario.c_str(), o.ran, shard_runs, sweep.total_runs(), spec.shard, spec.shards,
+                o.skipped, o.diverged);
+    std::printf("  wall %.2f s, %.1f runs/s, %.3g steps/s (%d jobs on %u cores)\n", o.wall,
+                o.wall > 0 ? static_cast<double>(o.ran) / o.wall : 0.0,
+                o.wall > 0 ? static_cast<double>(o.steps) / o.wall : 0.0,
+                a.jobs > 0 ? a.jobs : static_cast<int>(cores), cores);
+    if (o.ran + o.skipped == shard_runs)
+      std::printf("  wrote %s/summary.csv, manifest.json, timing.csv\n", dir.c_str());
+  }
+  if (g_interrupted) {
+    std::fprintf(stderr, "vservo-sim: sweep interrupted after %ld runs; continue with --resume\n", o.ran);
+    return kExitInterrupted;
+  }
+  return 0;
+}
+
+int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  std::vector<std::filesystem::path> ps(dirs.begin(), dirs.end());
+  const long n = vservo::merge_sweeps(ps, out);
+  std::printf("merged %zu shards: %ld runs into %s/summary.csv\n", dirs.size(), n, out.c_str());
+  return 0;
+}
+
 int cmd_columns() {
   for (const vservo::Column& c : vservo::csv_columns())
     std::printf("%-12s %-24s %s\n", c.name, c.unit, c.what);
@@ -138,11 +211,39 @@ int main(int argc, char** argv) {
 
   CLI::App* columns = app.add_subcommand("columns", "List the CSV columns with their units");
 
+  SweepArgs sw;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a scenario over a grid of parameters and seeds, in parallel");
+  sweep->add_option("scenario", sw.file, "Scenario YAML, or a sweep file (with `axes`)")->required();
+  sweep->add_option("--grid", sw.grids, "Axis key.path=v1,v2,... (repeatable)")
+      ->allow_extra_args(false);
+  sweep->add_option("--range", sw.ranges, "Axis key.path=start:stop:step (repeatable)")
+      ->allow_extra_args(false);
+  sweep->add_option("--seeds", sw.seeds, "Seeds per grid point (default 1)")
+      ->check(CLI::PositiveNumber);
+  sweep->add_option("-j,--jobs", sw.jobs, "Parallel runs (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_option("-o,--out", sw.out, "Output folder (default runs/sweep_NAME)");
+  sweep->add_option("--set", sw.sets, "Override a scenario key for every run (repeatable)")
+      ->allow_extra_args(false);
+  sweep->add_option("--shard", sw.shard, "Run only the K-th of N disjoint slices: K/N");
+  sweep->add_flag("--keep-traces", sw.keep_traces, "Write each run's CSV under DIR/traces/");
+  sweep->add_flag("--resume", sw.resume, "Skip runs already in DIR's summary");
+  sweep->add_flag("-q,--quiet", sw.quiet, "No progress, no summary");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("merge", "Combine shard folders into one sweep summary");
+  merge->add_option("dirs", merge_dirs, "Shard output folders")->required();
+  merge->add_option("-o,--out", merge_out, "Merged output folder")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*run) return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet);
     if (*columns) return cmd_columns();
+    if (*sweep) return cmd_sweep(sw);
+    if (*merge) return cmd_merge(merge_dirs, merge_out);
     return cmd_validate(file, sets);
   } catch (const Interrupted&) {
     std::fprintf(stderr, "vservo-sim: interrupted; nothing written\n");

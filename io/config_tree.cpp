@@ -19,10 +19,7 @@ Node* Node::find(std::string_view key) {
   return const_cast<Node*>(static_cast<const Node*>(this)->find(key));
 }
 
-std::string Node::where() const {
-  const bool from_override = file.rfind("--set ", 0) == 0;  // a command-line value has no line
-  return line > 0 && !from_override ? file + ":" + std::to_string(line) : file;
-}
+std::string Node::where() const { return line > 0 ? file + ":" + std::to_string(line) : file; }
 
 void fail(const Node& at, std::string_view path, std::string_view message) {
   std::string msg = at.where() + ": ";
@@ -139,14 +136,25 @@ void merge(Node& base, const Node& over) {
   }
 }
 
-void apply_override(Node& root, const std::string& assignment) {
-  const std::string origin = "--set " + assignment;
+namespace {
+// A command-line value has no file line: it is named by its flag and text.
+void mark_origin(Node& n, const std::string& origin) {
+  n.file = origin;
+  n.line = 0;
+  for (auto& item : n.seq) mark_origin(item, origin);
+  for (auto& [k, v] : n.map) mark_origin(v, origin);
+}
+}  // namespace
+
+void apply_override(Node& root, const std::string& assignment, const std::string& flag) {
+  const std::string origin = flag + " " + assignment;
   const auto eq = assignment.find('=');
   Node at;
   at.file = origin;
   if (eq == std::string::npos || eq == 0) fail(at, "", "expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   Node value = parse_text(assignment.substr(eq + 1), origin);
+  mark_origin(value, origin);
   Node* cur = &root;
   std::size_t start = 0;
   while (true) {

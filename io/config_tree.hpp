@@ -44,7 +44,8 @@ Node load_file(const std::filesystem::path& path);
 void merge(Node& base, const Node& over);
 
 // Applies "key.path=value" (value parsed as YAML; numeric path parts index sequences).
-void apply_override(Node& root, const std::string& assignment);
+// Errors about it name `flag assignment` (e.g. "--set key=value") instead of a file and line.
+void apply_override(Node& root, const std::string& assignment, const std::string& flag = "--set");
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);

@@ -1,0 +1,557 @@
+#include "io/sweep.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/sidecar.hpp"
+#include "io/version.hpp"
+#include "sim/random.hpp"
+#include "sim/simulation.hpp"
+
+namespace vservo {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& where, const std::string& msg) {
+  throw cfg::ConfigError(where + ": " + msg);
+}
+
+bool split_assignment(const std::string& text, std::string& key, std::string& rest) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return false;
+  key = text.substr(0, eq);
+  rest = text.substr(eq + 1);
+  return true;
+}
+
+bool to_double(const std::string& s, double& v) {
+  std::istringstream is(s);
+  is >> v;
+  return !is.fail() && is.eof() && std::isfinite(v);
+}
+
+std::string number_text(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
+}
+
+std::vector<std::string> range_values(double start, double stop, double step,
+                                      const std::string& where) {
+  if (step == 0.0 || (stop - start) * step < 0.0)
+    bad(where, "the step must be non-zero and lead from start to stop");
+  const double n = (stop - start) / step;
+  constexpr double kLandsOnStop = 1e-9;  // relative slack for the last value
+  const long count = static_cast<long>(std::floor(n + kLandsOnStop)) + 1;
+  constexpr long kMaxValues = 1000000;
+  if (count > kMaxValues) bad(where, "more than a million values");
+  std::vector<std::string> out;
+  for (long i = 0; i < count; ++i) out.push_back(number_text(start + static_cast<double>(i) * step));
+  return out;
+}
+
+// Summary metric columns: name prefix and the per-joint values of a run.
+struct MetricColumn {
+  const char* name;
+  Vec3 (*get)(const RunResult&);
+};
+const MetricColumn kMetricColumns[] = {
+    {"max_abs_e", [](const RunResult& r) { return r.metrics.max_abs_e; }},
+    {"rms_e", [](const RunResult& r) { return r.metrics.rms_e(); }},
+    {"max_abs_e_true", [](const RunResult& r) { return r.metrics.max_abs_e_true; }},
+    {"max_abs_e_true_after", [](const RunResult& r) { return r.metrics.max_abs_e_true_after; }},
+    {"settling_time", [](const RunResult& r) { return r.metrics.settling_time(); }},
+    {"peak_abs_tau", [](const RunResult& r) { return r.metrics.max_abs_tau; }},
+    {"saturated_time", [](const RunResult& r) { return r.metrics.saturated_time(); }},
+};
+
+std::string csv_line(const std::vector<std::string>& fields) {
+  std::string s;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i) s += ',';
+    s += fields[i];
+  }
+  s += '\n';
+  return s;
+}
+
+std::string summary_row(const SweepRun& run, const RunResult& r) {
+  std::vector<std::string> f;
+  f.push_back(std::to_string(run.index));
+  for (const auto& v : run.values) f.push_back(v);
+  f.push_back(std::to_string(run.seed));
+  for (const auto& c : kMetricColumns) {
+    const Vec3 v = c.get(r);
+    for (int i = 0; i < 3; ++i) f.push_back(std::isfinite(v[i]) ? number_text(v[i]) : "nan");
+  }
+  f.push_back(r.diverged ? "1" : "0");
+  f.push_back(std::to_string(r.steps));
+  return csv_line(f);
+}
+
+nlohmann::json manifest_json(const Sweep& sw) {
+  const SweepSpec& sp = sw.spec();
+  nlohmann::json axes = nlohmann::json::array();
+  for (const auto& a : sp.axes) axes.push_back({{"key", a.key}, {"values", a.values}});
+  return {{"program", "vservo-sim"},
+          {"version", kVersion},
+          {"scenario", sp.scenario},
+          {"set", sp.sets},
+          {"axes", axes},
+          {"seeds", sp.seeds},
+          {"base_seed", sw.base_seed()},
+          {"total_runs", sw.total_runs()},
+          {"shard", std::to_string(sp.shard) + "/" + std::to_string(sp.shards)},
+          {"columns", sw.header()}};
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Complete lines of a journal or summary (a trailing line without '\n' was cut by a kill).
+std::vector<std::string> complete_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (true) {
+    const auto nl = text.find('\n', start);
+    if (nl == std::string::npos) break;
+    lines.push_back(text.substr(start, nl - start + 1));
+    start = nl + 1;
+  }
+  return lines;
+}
+
+long run_id_of(const std::string& line) {
+  return std::stol(line.substr(0, line.find(',')));
+}
+
+// Writes header + rows sorted by run id, atomically.
+void write_sorted(const std::filesystem::path& path, const std::string& header,
+                  std::map<long, std::string> rows) {
+  AtomicFile f(path);
+  f.write(header);
+  for (const auto& [id, line] : rows) f.write(line);
+  f.commit();
+}
+
+class Journal {
+ public:
+  explicit Journal(const std::filesystem::path& p) {
+    fd_ = ::open(p.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
+    if (fd_ < 0) throw std::runtime_error(p.string() + ": cannot open for writing");
+    path_ = p;
+  }
+  ~Journal() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+  // One write per line: rows of concurrent runs never interleave, a kill cuts at most one.
+  void append(const std::string& line) {
+    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+      throw std::runtime_error(path_.string() + ": write failed");
+  }
+
+ private:
+  int fd_ = -1;
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+SweepAxis parse_grid(const std::string& text) {
+  SweepAxis a;
+  a.flag = "--grid " + text;
+  std::string rest;
+  if (!split_assignment(text, a.key, rest)) bad(a.flag, "expected key.path=v1,v2,...");
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = rest.find(',', start);
+    std::string v = rest.substr(start, comma == std::string::npos ? comma : comma - start);
+    v.erase(0, v.find_first_not_of(' '));
+    v.erase(v.find_last_not_of(' ') + 1);
+    if (v.empty()) bad(a.flag, "empty value in the axis");
+    a.values.push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return a;
+}
+
+SweepAxis parse_range(const std::string& text) {
+  SweepAxis a;
+  a.flag = "--range " + text;
+  std::string rest;
+  if (!split_assignment(text, a.key, rest)) bad(a.flag, "expected key.path=start:stop:step");
+  double v[3];
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const auto colon = rest.find(':', start);
+    if ((i < 2) == (colon == std::string::npos))
+      bad(a.flag, "expected key.path=start:stop:step");
+    const std::string part = rest.substr(start, i < 2 ? colon - start : std::string::npos);
+    if (!to_double(part, v[i])) bad(a.flag, "'" + part + "' is not a number");
+    start = colon + 1;
+  }
+  a.values = range_values(v[0], v[1], v[2], a.flag);
+  return a;
+}
+
+void parse_shard(const std::string& text, int& shard, int& shards) {
+  const std::string where = "--shard " + text;
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t n1 = 0, n2 = 0;
+    shard = std::stoi(text.substr(0, slash), &n1);
+    shards = std::stoi(text.substr(slash + 1), &n2);
+    if (n1 != slash || n2 != text.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::logic_error&) {
+    bad(where, "expected K/N, e.g. 2/3");
+  }
+  if (shards < 1 || shard < 1 || shard > shards)
+    bad(where, "shard K of N needs 1 <= K <= N, got " + text);
+}
+
+bool is_sweep_file(const std::filesystem::path& file) {
+  const cfg::Node root = cfg::parse_text(read_text(file), file.string());
+  return root.kind == cfg::Node::Kind::map && root.find("axes") != nullptr;
+}
+
+SweepSpec load_sweep_file(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) bad(file.string(), "cannot open file");
+  const cfg::Node root = cfg::parse_text(read_text(file), file.string());
+  SweepSpec sp;
+  const auto need = [&](const cfg::Node& n, const std::string& path, cfg::Node::Kind k,
+                        const char* what) {
+    if (n.kind != k) cfg::fail(n, path, std::string("expected ") + what);
+  };
+  for (const auto& [key, value] : root.map) {
+    if (key == "scenario") {
+      need(value, key, cfg::Node::Kind::scalar, "a file name");
+      sp.scenario = (file.parent_path() / value.scalar).lexically_normal().string();
+    } else if (key == "set") {
+      need(value, key, cfg::Node::Kind::sequence, "a list of key.path=value");
+      for (const auto& s : value.seq) {
+        need(s, key, cfg::Node::Kind::scalar, "key.path=value");
+        sp.sets.push_back(s.scalar);
+      }
+    } else if (key == "seeds") {
+      double v = 0;
+      if (value.kind != cfg::Node::Kind::scalar || !to_double(value.scalar, v) || v < 1 ||
+          v != std::floor(v))
+        cfg::fail(value, key, "expected a whole number >= 1");
+      sp.seeds = static_cast<long>(v);
+    } else if (key == "axes") {
+      need(value, key, cfg::Node::Kind::sequence, "a list of axes");
+      for (std::size_t i = 0; i < value.seq.size(); ++i) {
+        const cfg::Node& ax = value.seq[i];
+        const std::string path = "axes[" + std::to_string(i) + "]";
+        need(ax, path, cfg::Node::Kind::map, "a map with key and values (or range)");
+        SweepAxis a;
+        a.flag = ax.where();
+        for (const auto& [k, v] : ax.map) {
+          if (k == "key") {
+            need(v, path + ".key", cfg::Node::Kind::scalar, "a key path");
+            a.key = v.scalar;
+          } else if (k == "values") {
+            need(v, path + ".values", cfg::Node::Kind::sequence, "a list of values");
+            for (const auto& item : v.seq) {
+              need(item, path + ".values", cfg::Node::Kind::scalar, "scalar values");
+              a.values.push_back(item.scalar);
+            }
+          } else if (k == "range") {
+            double r[3];
+            if (v.kind != cfg::Node::Kind::sequence || v.seq.size() != 3 ||
+                !std::all_of(v.seq.begin(), v.seq.end(), [](const cfg::Node& n) {
+                  double d;
+                  return n.kind == cfg::Node::Kind::scalar && to_double(n.scalar, d);
+                }))
+              cfg::fail(v, path + ".range", "expected [start, stop, step]");
+            for (int j = 0; j < 3; ++j) to_double(v.seq[static_cast<std::size_t>(j)].scalar, r[j]);
+            a.values = range_values(r[0], r[1], r[2], v.where() + ": " + path + ".range");
+          } else {
+            cfg::fail(v, path + "." + k, "unknown key (valid here: key, values, range)");
+          }
+        }
+        if (a.key.empty()) cfg::fail(ax, path, "missing key");
+        if (a.values.empty()) cfg::fail(ax, path, "empty axis");
+        sp.axes.push_back(std::move(a));
+      }
+    } else {
+      cfg::fail(value, key, "unknown key (valid here: scenario, set, axes, seeds)");
+    }
+  }
+  if (sp.scenario.empty()) cfg::fail(root, "scenario", "missing: the scenario file to sweep");
+  return sp;
+}
+
+std::uint64_t sweep_seed(std::uint64_t base, long k) {
+  return k == 0 ? base : stream_seed(base, static_cast<std::uint64_t>(k)) >> 1;
+}
+
+Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
+  if (spec_.seeds < 1) bad("--seeds " + std::to_string(spec_.seeds), "expected >= 1");
+  cfg::Node root = cfg::load_file(spec_.scenario);
+  for (const auto& s : spec_.sets) cfg::apply_override(root, s);
+  const Scenario base = decode_scenario(root, spec_.scenario);
+  base_seed_ = base.model.seed;
+  for (const auto& a : spec_.axes)
+    if (a.values.empty()) bad(a.flag, "empty axis");
+
+  long points = 1;
+  for (const auto& a : spec_.axes) points *= static_cast<long>(a.values.size());
+  total_ = points * spec_.seeds;
+  for (long i = 0; i < total_; ++i) {
+    if (i % spec_.shards != spec_.shard - 1) continue;
+    SweepRun run;
+    run.index = i;
+    run.seed_index = i % spec_.seeds;
+    long point = i / spec_.seeds;
+    run.values.resize(spec_.axes.size());
+    for (std::size_t a = spec_.axes.size(); a-- > 0;) {
+      const long n = static_cast<long>(spec_.axes[a].values.size());
+      run.values[a] = spec_.axes[a].values[static_cast<std::size_t>(point % n)];
+      point /= n;
+    }
+    cfg::Node tree = root;
+    for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
+      const std::string& flag = spec_.axes[a].flag;
+      const std::string word = flag.substr(0, flag.find(' '));
+      cfg::apply_override(tree, spec_.axes[a].key + "=" + run.values[a],
+                          word.rfind("--", 0) == 0 ? word : flag + ": axis");
+    }
+    Scenario sc = decode_scenario(tree, spec_.scenario);
+    run.seed = sweep_seed(base.model.seed, run.seed_index);
+    sc.model.seed = run.seed;
+    runs_.push_back(std::move(run));
+    scenarios_.push_back(std::move(sc));
+  }
+}
+
+std::vector<std::string> Sweep::header() const {
+  std::vector<std::string> h{"run"};
+  for (const auto& a : spec_.axes) h.push_back(a.key);
+  h.push_back("seed");
+  for (const auto& c : kMetricColumns)
+    for (int i = 1; i <= 3; ++i) h.push_back(std::string(c.name) + std::to_string(i));
+  h.push_back("diverged");
+  h.push_back("steps");
+  return h;
+}
+
+SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int jobs,
+                       bool resume, const std::atomic<bool>* stop,
+                       const std::function<void(const SweepProgress&)>& progress) {
+  namespace fs = std::filesystem;
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(dir);
+  const fs::path summary = dir / "summary.csv", journal = dir / "summary.csv.partial";
+  const fs::path timing = dir / "timing.csv", timing_journal = dir / "timing.csv.partial";
+  const fs::path manifest = dir / "manifest.json";
+  const std::string header = csv_line(sweep.header());
+  const std::string timing_header = "run,wall_time_s\n";
+  const nlohmann::json man = manifest_json(sweep);
+
+  const bool existing = fs::exists(manifest) || fs::exists(journal) || fs::exists(summary);
+  if (existing && !resume)
+    bad(dir.string(), "already holds a sweep: add --resume to continue it, or choose another --out");
+  if (existing) {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(read_text(manifest));
+    } catch (const std::exception&) {
+      bad((dir / "manifest.json").string(), "unreadable: cannot resume this folder");
+    }
+    if (old != man) bad(dir.string(), "holds a different sweep (manifest.json differs): cannot resume");
+  } else {
+    AtomicFile f(manifest);
+    f.write(man.dump(2) + "\n");
+    f.commit();
+  }
+
+  // Runs already done: the complete summary, or the journal's complete, unique rows.
+  std::map<long, std::string> done, done_timing;
+  const auto load_rows = [&](const fs::path& p, const std::string& head, std::map<long, std::string>& into) {
+    if (!fs::exists(p)) return;
+    const auto lines = complete_lines(read_text(p));
+    if (lines.empty()) return;
+    if (lines[0] != head) bad(p.string(), "header differs from this sweep's: cannot resume");
+    for (std::size_t i = 1; i < lines.size(); ++i) into.emplace(run_id_of(lines[i]), lines[i]);
+  };
+  load_rows(fs::exists(summary) ? summary : journal, header, done);
+  load_rows(fs::exists(timing) ? timing : timing_journal, timing_header, done_timing);
+  // Rewrite the journals clean (no cut line, no duplicate), then append to them.
+  write_sorted(journal, header, done);
+  write_sorted(timing_journal, timing_header, done_timing);
+
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < sweep.runs().size(); ++i)
+    if (!done.count(sweep.runs()[i].index)) pending.push_back(i);
+
+  SweepOutcome out;
+  out.skipped = static_cast<long>(sweep.runs().size() - pending.size());
+  Journal rows(journal), times(timing_journal);
+  std::mutex mu;
+  std::atomic<std::size_t> next{0};
+  std::atomic<long> finished{0}, diverged{0}, steps{0};
+  std::exception_ptr failure;
+
+  const auto worker = [&]() {
+    while (!(stop && *stop)) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= pending.size()) return;
+      const std::size_t i = pending[k];
+      const SweepRun& run = sweep.runs()[i];
+      const Scenario& sc = sweep.scenario_of(i);
+      try {
+        const auto r0 = std::chrono::steady_clock::now();
+        RunResult r;
+        if (sweep.spec().keep_traces) {
+          char name[32];
+          std::snprintf(name, sizeof name, "run_%06ld.csv", run.index);
+          const fs::path csv = dir / "traces" / name;
+          CsvWriter w(csv.string());
+          r = vservo::run(sc.model, sc.output.log_every, [&](const State& s) { w.row(s); });
+          w.commit();
+          fs::path side = csv;
+          side.replace_extension(".json");
+          write_sidecar(side.string(), sidecar_json(sc, r, csv.string(), w.rows()));
+        } else {
+          r = vservo::run(sc.model, sc.output.log_every, nullptr);
+        }
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+        const std::string line = summary_row(run, r);
+        std::string tline = std::to_string(run.index) + ",";
+        append_number(tline, wall);
+        tline += '\n';
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          rows.append(line);
+          times.append(tline);
+        }
+        diverged += r.diverged ? 1 : 0;
+        steps += r.steps;
+        ++finished;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failure) failure = std::current_exception();
+        next = pending.size();  // stop handing out runs
+        return;
+      }
+    }
+  };
+
+  int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), std::max<std::size_t>(1, pending.size())));
+  std::vector<std::thread> pool;
+  for (int j = 0; j < n; ++j) pool.emplace_back(worker);
+  const auto report = [&] {
+    if (progress)
+      progress({finished.load(), static_cast<long>(pending.size()),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+  };
+  while (finished.load() < static_cast<long>(pending.size()) && !(stop && *stop)) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      if (failure) break;
+    }
+    report();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (auto& t : pool) t.join();
+  report();
+  if (failure) std::rethrow_exception(failure);
+
+  out.ran = finished.load();
+  out.diverged = diverged.load();
+  out.steps = steps.load();
+  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (out.ran + out.skipped == static_cast<long>(sweep.runs().size())) {
+    // Complete: the sorted summary appears under its final name, the journals go.
+    std::map<long, std::string> all, all_timing;
+    load_rows(journal, header, all);
+    load_rows(timing_journal, timing_header, all_timing);
+    write_sorted(summary, header, all);
+    write_sorted(timing, timing_header, all_timing);
+    fs::remove(journal);
+    fs::remove(timing_journal);
+  }
+  return out;
+}
+
+long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  if (dirs.empty()) bad("merge", "no folders given");
+  nlohmann::json first;
+  std::vector<bool> shard_seen;
+  std::map<long, std::string> rows, timing_rows;
+  std::string header;
+  long total = 0;
+  for (const auto& d : dirs) {
+    const fs::path mp = d / "manifest.json", sp = d / "summary.csv";
+    if (!fs::exists(mp)) bad(mp.string(), "missing: not a sweep folder");
+    if (!fs::exists(sp)) bad(sp.string(), "missing: that shard has not finished (run it with --resume)");
+    nlohmann::json m = nlohmann::json::parse(read_text(mp));
+    const std::string shard = m.value("shard", "1/1");
+    int k = 0, n = 0;
+    parse_shard(shard, k, n);
+    m.erase("shard");
+    if (first.is_null()) {
+      first = m;
+      shard_seen.assign(static_cast<std::size_t>(n), false);
+      total = m.value("total_runs", 0L);
+    } else if (m != first) {
+      bad(mp.string(), "belongs to a different sweep than " + (dirs[0] / "manifest.json").string());
+    }
+    if (static_cast<std::size_t>(n) != shard_seen.size()) bad(mp.string(), "shard count differs");
+    if (shard_seen[static_cast<std::size_t>(k - 1)]) bad(mp.string(), "shard " + shard + " given twice");
+    shard_seen[static_cast<std::size_t>(k - 1)] = true;
+    const auto lines = complete_lines(read_text(sp));
+    if (lines.empty()) bad(sp.string(), "empty");
+    if (header.empty()) header = lines[0];
+    if (lines[0] != header) bad(sp.string(), "header differs");
+    for (std::size_t i = 1; i < lines.size(); ++i)
+      if (!rows.emplace(run_id_of(lines[i]), lines[i]).second)
+        bad(sp.string(), "run " + std::to_string(run_id_of(lines[i])) + " appears twice");
+    const fs::path tp = d / "timing.csv";
+    if (fs::exists(tp)) {
+      const auto tl = complete_lines(read_text(tp));
+      for (std::size_t i = 1; i < tl.size(); ++i) timing_rows.emplace(run_id_of(tl[i]), tl[i]);
+    }
+  }
+  for (std::size_t k = 0; k < shard_seen.size(); ++k)
+    if (!shard_seen[k])
+      bad("merge", "shard " + std::to_string(k + 1) + "/" + std::to_string(shard_seen.size()) +
+                       " is missing");
+  if (static_cast<long>(rows.size()) != total)
+    bad("merge", std::to_string(rows.size()) + " runs found, the sweep has " + std::to_string(total));
+  fs::create_directories(out);
+  nlohmann::json m = first;
+  m["shard"] = "1/1";
+  AtomicFile mf(out / "manifest.json");
+  mf.write(m.dump(2) + "\n");
+  mf.commit();
+  write_sorted(out / "summary.csv", header, rows);
+  write_sorted(out / "timing.csv", "run,wall_time_s\n", timing_rows);
+  return static_cast<long>(rows.size());
+}
+
+}  // namespace vservo

@@ -1,0 +1,101 @@
+#pragma once
+// Parameter sweeps and Monte Carlo studies: the Cartesian product of axes times N seeds, run
+// in parallel threads, one summary row per run. Interruptible and resumable (rows are
+// journalled as runs finish), shardable (run K of N disjoint slices, then merge).
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "io/config_tree.hpp"
+#include "io/scenario.hpp"
+
+namespace vservo {
+
+struct SweepAxis {
+  std::string key;                  // scenario key path, as for --set
+  std::vector<std::string> values;  // YAML scalars, in order
+  std::string flag;                 // how the user gave it ("--grid", "--range", a file:line)
+};
+
+struct SweepSpec {
+  std::string scenario;               // scenario file
+  std::vector<std::string> sets;      // base overrides, applied before the axes
+  std::vector<SweepAxis> axes;        // the last axis varies fastest
+  long seeds = 1;                     // seeds per grid point
+  int shard = 1, shards = 1;          // run only the runs with index % shards == shard - 1
+  bool keep_traces = false;           // write one CSV per run under DIR/traces/
+};
+
+// "key=v1,v2,..." => axis; a bad spec throws cfg::ConfigError naming the flag.
+SweepAxis parse_grid(const std::string& text);
+// "key=start:stop:step" => axis (stop included when a step lands on it)
+SweepAxis parse_range(const std::string& text);
+// "K/N" with 1 <= K <= N
+void parse_shard(const std::string& text, int& shard, int& shards);
+// A sweep file: scenario (relative to the file), set, axes (key + values or range), seeds.
+SweepSpec load_sweep_file(const std::filesystem::path& file);
+// Whether a YAML file is a sweep file (has top-level `axes`) rather than a scenario.
+bool is_sweep_file(const std::filesystem::path& file);
+
+// One run of the sweep: its index, its grid point, its seed.
+struct SweepRun {
+  long index = 0;
+  std::vector<std::string> values;  // one per axis
+  std::uint64_t seed = 0;
+  long seed_index = 0;
+};
+
+// Seed of the k-th seed of every grid point: the scenario's own seed for k = 0, then derived
+// from it. Every grid point gets the same seeds (common random numbers).
+std::uint64_t sweep_seed(std::uint64_t base, long k);
+
+class Sweep {
+ public:
+  // Loads the scenario and decodes every run of this shard: any bad key or value is reported
+  // here, before a run starts.
+  explicit Sweep(SweepSpec spec);
+
+  const SweepSpec& spec() const { return spec_; }
+  long total_runs() const { return total_; }           // all shards
+  const std::vector<SweepRun>& runs() const { return runs_; }  // this shard's
+  const Scenario& scenario_of(std::size_t i) const { return scenarios_[i]; }
+  std::uint64_t base_seed() const { return base_seed_; }
+
+  // The summary header, and the row of one finished run.
+  std::vector<std::string> header() const;
+
+ private:
+  SweepSpec spec_;
+  long total_ = 0;
+  std::uint64_t base_seed_ = 0;
+  std::vector<SweepRun> runs_;
+  std::vector<Scenario> scenarios_;
+};
+
+struct SweepProgress {
+  long done = 0, total = 0;  // runs of this invocation
+  double elapsed = 0;        // s
+};
+
+struct SweepOutcome {
+  long ran = 0, skipped = 0, diverged = 0;
+  double wall = 0;           // s
+  long steps = 0;            // steps integrated by this invocation
+};
+
+// Runs the sweep into `dir` with `jobs` threads (0: all cores). With `resume`, runs already in
+// the journal are skipped. `progress` is called from the main thread about every 200 ms.
+// `stop`, when set (e.g. by a signal), ends the sweep after the runs in flight.
+SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int jobs,
+                       bool resume, const std::atomic<bool>* stop,
+                       const std::function<void(const SweepProgress&)>& progress);
+
+// Combines the summaries of shard folders into `out`: identical to a single-machine sweep.
+// Throws cfg::ConfigError when the shards disagree or a run is missing or duplicated.
+long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out);
+
+}  // namespace vservo

@@ -61,6 +61,30 @@ mkdir -p "$work/int"
 pid=$!; sleep 0.3; kill -INT $pid; wait $pid; rc=$?
 [ $rc -eq 130 ] && [ -z "$(ls -A "$work/int")" ] && ok || bad "interrupt: rc $rc, left $(ls "$work/int")"
 
+# Sweep: jobs do not change the summary; shards through GNU parallel merge to the same bytes;
+# a killed sweep resumes to the same bytes; bad axes stop before any run.
+sweep=("$src/scenarios/traj3.yaml" --grid controller.kp.0=2000,4000 --grid controller.kd.1=50,150
+       --seeds 2 --set simulation.duration=0.05 --set errors.image_noise.enabled=true -q)
+"$sim" sweep "${sweep[@]}" --out "$work/sw1" --jobs 2 && "$sim" sweep "${sweep[@]}" --out "$work/sw2" --jobs 1
+cmp -s "$work/sw1/summary.csv" "$work/sw2/summary.csv" && ok || bad "sweep summary depends on --jobs"
+[ "$(wc -l < "$work/sw1/summary.csv")" -eq 9 ] && ok || bad "sweep rows"
+if command -v parallel >/dev/null; then
+  parallel -j 3 "$sim" sweep "${sweep[@]}" --shard {}/3 --out "$work/shard{}" ::: 1 2 3
+  "$sim" merge "$work/shard1" "$work/shard2" "$work/shard3" --out "$work/merged" >/dev/null
+  cmp -s "$work/merged/summary.csv" "$work/sw1/summary.csv" && ok || bad "merged shards differ"
+else
+  bad "GNU parallel missing (scripts/setup.sh installs it)"
+fi
+long=("$src/scenarios/traj3.yaml" --grid controller.kp.0=2000,3000,4000,5000 --seeds 24 -q
+      --set errors.image_noise.enabled=true --set simulation.duration=4)
+"$sim" sweep "${long[@]}" --out "$work/full" --jobs 2
+"$sim" sweep "${long[@]}" --out "$work/killed" --jobs 2 & pid=$!; sleep 0.4; kill -9 $pid; wait $pid 2>/dev/null
+[ ! -f "$work/killed/summary.csv" ] && ok || bad "killed sweep left a complete-looking summary"
+"$sim" sweep "${long[@]}" --out "$work/killed" --jobs 2 --resume
+cmp -s "$work/full/summary.csv" "$work/killed/summary.csv" && ok || bad "resumed sweep differs"
+err=$("$sim" sweep "${sweep[@]}" --grid controller.kp.1=1,abc --out "$work/badsweep" 2>&1); rc=$?
+[ $rc -eq 2 ] && [[ $err == *"expected a number"* ]] && [ ! -e "$work/badsweep" ] && ok || bad "bad sweep: rc $rc '$err'"
+
 "$sim" validate "$src/scenarios/traj2.yaml" >/dev/null && ok || bad "validate"
 
 echo "$passes passed, $fails failed"

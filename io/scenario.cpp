@@ -154,6 +154,46 @@ class Reader {
     return v;
   }
 
+  // The maps of a list under `key` ("key: [{...}, {...}]"), each as a Reader.
+  std::vector<Reader> items(const char* key) {
+    const Node* n = lookup(key);
+    std::vector<Reader> out;
+    if (!n) return out;
+    if (n->kind != Kind::sequence) cfg::fail(*n, sub(key), "expected a list, got " + show(*n));
+    nlohmann::json& arr = out_[key] = nlohmann::json::array();
+    for (std::size_t i = 0; i < n->seq.size(); ++i) arr.push_back(nlohmann::json::object());
+    for (std::size_t i = 0; i < n->seq.size(); ++i)
+      out.emplace_back(&n->seq[i], n->seq[i], sub(key) + "[" + std::to_string(i) + "]", arr[i]);
+    return out;
+  }
+
+  // Per-joint choices: a list of 3 names.
+  template <class E>
+  void choices3(const char* key, E (&v)[3], std::initializer_list<std::pair<const char*, E>> options) {
+    const Node* n = lookup(key);
+    nlohmann::json names = nlohmann::json::array();
+    if (n && (n->kind != Kind::sequence || n->seq.size() != 3))
+      cfg::fail(*n, sub(key), "expected a list of 3 names, got " + show(*n));
+    for (int i = 0; i < 3; ++i) {
+      const Node* item = n ? &n->seq[static_cast<std::size_t>(i)] : nullptr;
+      bool found = item == nullptr;
+      std::string valid;
+      for (const auto& [s, e] : options) {
+        valid += (valid.empty() ? "" : ", ") + std::string(s);
+        if (item && item->kind == Kind::scalar && item->scalar == s) v[i] = e, found = true;
+      }
+      if (!found)
+        cfg::fail(*item, sub(key) + "[" + std::to_string(i) + "]",
+                  "expected one of " + valid + ", got " + show(*item));
+      for (const auto& [s, e] : options)
+        if (e == v[i]) {
+          names.push_back(s);
+          break;
+        }
+    }
+    out_[key] = names;
+  }
+
   Reader section(const char* key) {
     const Node* n = lookup(key);
     return Reader(n, n ? *n : anchor(), sub(key), out_[key]);
@@ -356,6 +396,56 @@ Trajectory read_trajectory(Reader r) {
   return traj;
 }
 
+void read_fault_tolerance(Reader& top, Model& m) {
+  {
+    Reader r = top.section("sensors");
+    JointSensors& js = m.sensors;
+    r.choices3("source", js.source, {{"camera", Source::camera}, {"sensor", Source::sensor}});
+    js.resolution = r.vector<3>("resolution", js.resolution, kNonNegative);
+    js.noise = r.vector<3>("noise", js.noise, kNonNegative);
+    r.finish();
+  }
+  for (Reader& r : top.items("faults")) {
+    Fault f;
+    const long joint = r.integer("joint", 2, 1);
+    if (joint > 3) cfg::fail(*r.node("joint"), r.sub("joint"), "expected a joint 1, 2 or 3, got " + std::to_string(joint));
+    f.joint = static_cast<int>(joint - 1);
+    f.time = r.number("time", f.time, kNonNegative);
+    f.mode = r.choice("mode", f.mode,
+                      {{"freeze", FaultMode::freeze}, {"zero", FaultMode::zero},
+                       {"silent", FaultMode::silent}, {"bias", FaultMode::bias},
+                       {"drift", FaultMode::drift}, {"dropout", FaultMode::dropout}});
+    f.value = r.number("value", f.value);
+    f.probability = r.number("probability", f.probability, Range{0.0, 1.0, true});
+    r.finish();
+    m.faults.list.push_back(f);
+  }
+  {
+    Reader r = top.section("recovery");
+    Recovery& rc = m.faults.recovery;
+    rc.policy = r.choice("policy", rc.policy,
+                         {{"none", RecoveryPolicy::none}, {"stop", RecoveryPolicy::stop},
+                          {"full", RecoveryPolicy::full}, {"partial", RecoveryPolicy::partial}});
+    rc.on_detection = r.choice("trigger", false, {{"time", false}, {"detection", true}});
+    rc.time = r.number("time", rc.time, kNonNegative);
+    rc.decel_time = r.number("decel_time", rc.decel_time, kPositive);
+    rc.stop_speed = r.vector<3>("stop_speed", rc.stop_speed, kPositive);
+    rc.stop_uses_camera = r.boolean("stop_uses_camera", rc.stop_uses_camera);
+    r.finish();
+  }
+  {
+    Reader r = top.section("detection");
+    Detection& d = m.faults.detection;
+    d.enabled = r.boolean("enabled", d.enabled);
+    d.threshold = r.vector<3>("threshold", d.threshold, kNonNegative);
+    d.samples = static_cast<int>(r.integer("samples", d.samples, 1));
+    r.finish();
+    if (m.faults.recovery.on_detection && !d.enabled)
+      cfg::fail(*top.node("recovery"), "recovery.trigger",
+                "'detection' needs detection.enabled: true");
+  }
+}
+
 Simulation read_simulation(Reader r) {
   Simulation s;
   s.dt = r.number("step", s.dt, kPositive);
@@ -386,6 +476,7 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   sc.model.trajectory = read_trajectory(top.section("trajectory"));
   sc.model.errors = read_errors(top.section("errors"));
   sc.model.limits = read_limits(top.section("limits"));
+  read_fault_tolerance(top, sc.model);
   sc.model.sim = read_simulation(top.section("simulation"));
   if (top.has("initial")) {
     Reader ini = top.section("initial");

@@ -1,6 +1,7 @@
 #include "io/sidecar.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
@@ -29,6 +30,10 @@ nlohmann::json metrics_json(const RunResult& r) {
       {"peak_abs_tau", arr(m.max_abs_tau)},
       {"settling_time", arr(m.settling_time())},
       {"saturated_time", arr(m.saturated_time())},
+      {"fault_detected_at", arr(m.detected.unaryExpr([](double v) {
+         return v < 0 ? std::numeric_limits<double>::quiet_NaN() : v; }))},
+      {"false_alarms", m.false_alarms},
+      {"recovery_started_at", m.t_switch < 0 ? nlohmann::json(nullptr) : nlohmann::json(m.t_switch)},
   };
 }
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -76,6 +77,10 @@ const MetricColumn kMetricColumns[] = {
     {"settling_time", [](const RunResult& r) { return r.metrics.settling_time(); }},
     {"peak_abs_tau", [](const RunResult& r) { return r.metrics.max_abs_tau; }},
     {"saturated_time", [](const RunResult& r) { return r.metrics.saturated_time(); }},
+    {"fault_detected_at", [](const RunResult& r) {
+       return Vec3(r.metrics.detected.unaryExpr(
+           [](double v) { return v < 0 ? std::numeric_limits<double>::quiet_NaN() : v; }));
+     }},
 };
 
 std::string csv_line(const std::vector<std::string>& fields) {
@@ -97,6 +102,7 @@ std::string summary_row(const SweepRun& run, const RunResult& r) {
     const Vec3 v = c.get(r);
     for (int i = 0; i < 3; ++i) f.push_back(std::isfinite(v[i]) ? number_text(v[i]) : "nan");
   }
+  f.push_back(std::to_string(r.metrics.false_alarms));
   f.push_back(r.diverged ? "1" : "0");
   f.push_back(std::to_string(r.steps));
   return csv_line(f);
@@ -352,6 +358,7 @@ std::vector<std::string> Sweep::header() const {
   h.push_back("seed");
   for (const auto& c : kMetricColumns)
     for (int i = 1; i <= 3; ++i) h.push_back(std::string(c.name) + std::to_string(i));
+  h.push_back("false_alarms");
   h.push_back("diverged");
   h.push_back("steps");
   return h;

@@ -3,11 +3,21 @@
 namespace vservo {
 
 void pd_control(const Controller& c, const Limits& lim, double dt, State& s) {
-  s.e = s.q_des_img - s.q_img;
+  // Each joint's error from its source: image space (camera) or joint space (sensor); the
+  // velocity of edot = qd_des - qd likewise: the joint's velocity, or what its sensor implies.
+  Vec3 qd_meas = s.qd;
+  for (int i = 0; i < 3; ++i) {
+    if (s.source[i] == Source::camera) {
+      s.e[i] = s.q_des_img[i] - s.q_img[i];
+    } else {
+      s.e[i] = s.ref.q[i] - s.q_sens[i];
+      qd_meas[i] = s.qd_sens[i];
+    }
+  }
   const bool first = s.step == 0;  // no previous image: the difference starts at zero
   switch (c.edot) {
     case EdotSource::reference:
-      s.edot = s.ref.qd - s.qd;
+      s.edot = s.ref.qd - qd_meas;
       break;
     case EdotSource::difference:
       s.edot = first ? Vec3::Zero() : Vec3((s.e - s.e_prev) / dt);

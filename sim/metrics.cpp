@@ -35,7 +35,10 @@ void accumulate(Metrics& m, const Model& model, const State& s) {
   if (s.t >= model.metrics.transient)
     m.max_abs_e_true_after = m.max_abs_e_true_after.cwiseMax(e_true);
   m.max_abs_tau = m.max_abs_tau.cwiseMax(s.tau.cwiseAbs());
+  m.false_alarms = s.false_alarms;
+  m.t_switch = s.t_switch;
   for (int i = 0; i < 3; ++i) {
+    m.detected[i] = s.detected[i];
     if (e_true[i] > model.metrics.settling_band[i]) m.last_outside[i] = s.t;
     if (model.limits.torque_enabled && std::abs(s.tau_cmd[i]) > model.limits.torque[i])
       m.saturated_steps[i] += 1.0;

@@ -17,6 +17,9 @@ struct Metrics {
   Vec3 max_abs_tau = Vec3::Zero();        // peak |tau| applied, N m, N m, N
   Vec3 last_outside = Vec3::Constant(-1.0);  // s, last time |e_true| > settling band; -1: never
   Vec3 saturated_steps = Vec3::Zero();    // steps with |tau_cmd| above the torque limit
+  Vec3 detected = Vec3::Constant(-1.0);   // s, when a sensor fault was declared; -1: never
+  long false_alarms = 0;                  // declarations on a joint without an active fault
+  double t_switch = -1.0;                 // s, when recovery started; -1: never
 
   Vec3 rms_e() const;
   // Settling time per joint, s: the first time after which |e_true| stays within the band

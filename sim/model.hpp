@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "sim/types.hpp"
 
@@ -139,6 +140,62 @@ struct Limits {
   Vec3 torque{100.0, 100.0, 100.0};  // |tau| bound, N m, N m, N
 };
 
+// Joint sensors and their faults, recovery and fault detection (thesis Chapter 6).
+enum class Source { camera, sensor };  // what measures a joint for the controller
+
+struct JointSensors {
+  Source source[3] = {Source::camera, Source::camera, Source::camera};
+  Vec3 resolution = Vec3::Zero();  // encoder counts per rad, rad, m; 0: ideal (exact)
+  Vec3 noise = Vec3::Zero();       // sigma of the reading, rad, rad, m (before the encoder)
+};
+
+enum class FaultMode {
+  freeze,   // the reading stays at its value at the fault time
+  zero,     // the reading is 0
+  silent,   // no answer: the controller keeps its last reading, and can tell it is missing
+  bias,     // the reading is off by `value` (rad or m)
+  drift,    // the reading drifts at `value` (rad/s or m/s) from the fault time
+  dropout,  // each sample is lost with `probability` (the last reading is kept)
+};
+
+struct Fault {
+  int joint = 1;            // 0-based joint index
+  double time = 0.0;        // s
+  FaultMode mode = FaultMode::freeze;
+  double value = 0.0;       // bias (rad, m) or drift rate (rad/s, m/s)
+  double probability = 0.5; // dropout: chance a sample is lost
+};
+
+enum class RecoveryPolicy {
+  none,     // keep using the failed sensor
+  stop,     // every joint's desired velocity zero at once, hold position
+  full,     // the failed joint switches to the camera, the trajectory is kept
+  partial,  // the failed joint switches to the camera, every joint decelerates harmonically
+};
+
+struct Recovery {
+  RecoveryPolicy policy = RecoveryPolicy::none;
+  bool on_detection = false;  // true: start at the detection time; false: at `time`
+  double time = 0.0;          // s
+  double decel_time = 1.0;    // s, partial: qd_des = v0 cos(pi/2 (t - ts) / decel_time)
+  Vec3 stop_speed{0.001, 0.001, 0.001};  // partial: below this |qd_des| a joint is held
+  bool stop_uses_camera = false;  // stop: whether the failed joint switches to the camera
+};
+
+// Residual |sensor - camera| per joint; a fault is declared after `samples` consecutive
+// samples above the threshold (a missing reading counts as above).
+struct Detection {
+  bool enabled = false;
+  Vec3 threshold = Vec3::Zero();  // rad, rad, m; 0: derived from the digitisation bound
+  int samples = 3;
+};
+
+struct Faults {
+  std::vector<Fault> list;
+  Recovery recovery;
+  Detection detection;
+};
+
 struct MetricsConfig {
   double transient = 0.5;  // s, start-up excluded from the "after transient" maxima
   Vec3 settling_band{0.003, 0.003, 0.003};  // |e_true| band for settling time, rad, rad, m
@@ -152,6 +209,8 @@ struct Model {
   Trajectory trajectory = Traj1{};
   Errors errors;
   Limits limits;
+  JointSensors sensors;
+  Faults faults;
   Simulation sim;
   MetricsConfig metrics;
   std::uint64_t seed = 1;  // every random draw of the run derives from it

@@ -7,6 +7,7 @@
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/errors.hpp"
+#include "sim/fault_tolerance.hpp"
 #include "sim/integrator.hpp"
 #include "sim/measurement.hpp"
 
@@ -14,7 +15,12 @@ namespace vservo {
 
 void stage_reference(const Model& m, State& s) {
   s.ref = reference_at(m.robot, m.trajectory, s.t);
+  recovered_reference(m, s);
 }
+
+void stage_sense(const Model& m, State& s) { read_sensors(m, s); }
+
+void stage_detect(const Model& m, State& s) { detect_and_switch(m, s); }
 
 void stage_robot(const Model& m, State& s) {
   const LinkLengthError& le = m.errors.link_length;
@@ -71,6 +77,8 @@ State initial_state(const Model& m) {
   s.robot = m.robot;
   s.rng_image = Rng(m.seed, Stream::image_noise);
   s.rng_link = Rng(m.seed, Stream::link_length);
+  s.rng_sensors = Rng(m.seed, Stream::sensors);
+  for (int i = 0; i < 3; ++i) s.source[i] = m.sensors.source[i];
   return s;
 }
 
@@ -78,6 +86,8 @@ void evaluate(const Model& m, State& s) {
   stage_reference(m, s);
   stage_robot(m, s);
   stage_measure(m, s);
+  stage_sense(m, s);
+  stage_detect(m, s);
   stage_control(m, s);
   stage_dynamics(m, s);
 }

@@ -1,7 +1,9 @@
 #pragma once
 // The step, as the thesis' flow chart (Fig 5.1):
-//   reference -> robot (link-length error) -> measure (project, noise, digitise, recover
-//   joints) -> control (PD, saturation) -> dynamics (disturbance) -> integrate (velocity limits)
+//   reference (recovery stop) -> robot (link-length error) -> measure (project, noise,
+//   digitise, recover joints) -> sense (joint sensors, faults) -> detect (residuals, switch to
+//   the camera) -> control (PD, saturation) -> dynamics (disturbance) -> integrate (velocity
+//   limits)
 
 #include <functional>
 #include <string>
@@ -10,13 +12,17 @@
 
 namespace vservo {
 
-// t => ref (desired q, qd)
+// (t, t_switch, ref_switch) => ref (desired q, qd), held, q_held
 void stage_reference(const Model& m, State& s);
 // (t, rng_link) => robot: the true robot, lengths redrawn when due
 void stage_robot(const Model& m, State& s);
 // (q, robot, ref.q, rng_image) => origins, img, q_img, origins_des, img_des, q_des_img
 void stage_measure(const Model& m, State& s);
-// (q_des_img, q_img, ref.qd, qd) => e, edot, tau_cmd, tau
+// (q, qd, t, rng_sensors) => q_sens, qd_sens, sens_valid
+void stage_sense(const Model& m, State& s);
+// (q_sens, q_img, t) => residual, detected, source, t_switch, ref_switch
+void stage_detect(const Model& m, State& s);
+// (source, q_des_img, q_img, ref, q_sens, qd_sens, qd) => e, edot, tau_cmd, tau
 void stage_control(const Model& m, State& s);
 // (q, qd, tau, t, robot) => tau_dist, qdd
 void stage_dynamics(const Model& m, State& s);

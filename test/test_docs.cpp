@@ -51,16 +51,19 @@ TEST_CASE("every scenario key is documented in the schema page", "[docs]") {
   // All three trajectory types, so that every type's keys are read.
   for (const char* type : {"traj1", "traj2", "traj3"}) {
     const vservo::Scenario sc = vservo::scenario_from_text(
-        std::string("trajectory: {type: ") + type + "}\ninitial: {q: [0, 0, 0]}\n", "f.yaml");
+        std::string("trajectory: {type: ") + type +
+            "}\ninitial: {q: [0, 0, 0]}\nfaults: [{joint: 2}]\n",
+        "f.yaml");
     std::vector<std::string> keys;
     leaves(sc.resolved, "", keys);
     for (const std::string& k : keys) {
-      // Documented as `leaf` in its section's table, or `sub.leaf` for camera keys.
+      // Documented as `leaf` in its section's table, `sub.leaf` (camera keys), or whole.
       const auto dot = k.find('.');
       const std::string in_section = dot == std::string::npos ? k : k.substr(dot + 1);
       const std::string leaf = k.substr(k.rfind('.') + 1);
       INFO(k);
       CHECK((doc.find("`" + in_section + "`") != std::string::npos ||
+             doc.find("`" + k + "`") != std::string::npos ||
              doc.find("`" + leaf + "` (") != std::string::npos));
     }
   }

@@ -272,6 +272,16 @@ Robot read_robot(Reader r) {
   return robot;
 }
 
+CameraTiming read_timing(Reader& c, CameraTiming t) {
+  t.frame_rate = c.number("frame_rate", t.frame_rate, kNonNegative);
+  t.latency = static_cast<int>(c.integer("latency", t.latency, 0));
+  if (t.latency > CameraTiming::kMaxLatency)
+    cfg::fail(*c.node("latency"), c.sub("latency"),
+              "expected at most " + std::to_string(CameraTiming::kMaxLatency) + " frames, got " +
+                  std::to_string(t.latency));
+  return t;
+}
+
 Cameras read_cameras(Reader r) {
   Cameras cams;
   {
@@ -282,6 +292,7 @@ Cameras read_cameras(Reader r) {
     o.I0 = centre[0];
     o.J0 = centre[1];
     o.rounding = c.choice("rounding", o.rounding, kRounding);
+    o.timing = read_timing(c, o.timing);
     c.finish();
   }
   {
@@ -290,6 +301,7 @@ Cameras read_cameras(Reader r) {
     s.pixel_size = c.number("pixel_size", s.pixel_size, kPositive);
     s.K0 = c.number("center", s.K0);
     s.rounding = c.choice("rounding", s.rounding, kRounding);
+    s.timing = read_timing(c, s.timing);
     c.finish();
   }
   cams.joint2 = r.choice("joint2", cams.joint2,

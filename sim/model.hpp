@@ -30,11 +30,20 @@ enum class Rounding { nearest, floor };
 
 // Scaled orthographic camera: only the object-space pixel size matters (m/px).
 // Overhead camera: image axes aligned with base x, y; base axis at (I0, J0).
+// When a camera delivers: frames at `frame_rate` (Hz; 0: one frame every control step), held
+// between frames (zero-order hold), the controller seeing the frame `latency` frames old.
+struct CameraTiming {
+  double frame_rate = 0.0;  // Hz
+  int latency = 0;          // frames in flight, 0 .. kMaxLatency
+  static constexpr int kMaxLatency = 8;
+};
+
 struct OverheadCamera {
   double pixel_size = 0.001;  // m/px
   double I0 = 512.0;          // px
   double J0 = 512.0;          // px
   Rounding rounding = Rounding::nearest;
+  CameraTiming timing;
 };
 
 // Side camera: sees the height z of the ring mark on the prismatic cylinder (O3).
@@ -42,6 +51,7 @@ struct SideCamera {
   double pixel_size = 0.0005;  // m/px
   double K0 = 0.0;             // px
   Rounding rounding = Rounding::nearest;
+  CameraTiming timing;
 };
 
 // How joint 2 is recovered from the overhead image.

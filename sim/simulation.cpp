@@ -30,15 +30,42 @@ void stage_robot(const Model& m, State& s) {
                                             : std::numeric_limits<double>::infinity();
 }
 
+namespace {
+
+// Captures a frame of each camera that is due, returns what the cameras deliver now: the
+// overhead coordinates (I1, J1, I2, J2) from one queue, the side coordinate K from the other.
+ImagePoints delivered_image(const Model& m, State& s) {
+  const OverheadCamera& c1 = m.cameras.overhead;
+  const SideCamera& c2 = m.cameras.side;
+  const double slack = 1e-6 * m.sim.dt;  // k dt and n / rate may differ in the last bit
+  const bool due1 = s.t + slack >= s.overhead_frames.next_time;
+  const bool due2 = s.t + slack >= s.side_frames.next_time;
+  if (due1 || due2) {
+    ImagePoints noise;
+    const bool noisy = m.errors.image_noise.enabled;
+    if (noisy) noise = draw_image_noise(m.errors.image_noise, m.cameras, s.rng_image);
+    const ImagePoints shot = project(m.cameras, s.origins, noisy ? &noise : nullptr);
+    const auto advance = [&](FrameQueue& q, double rate) {
+      q.push(shot);
+      // Frame n is due at n / rate; 0: every step.
+      q.next_time = rate > 0.0 ? static_cast<double>(q.captured) / rate : s.t;
+    };
+    if (due1) advance(s.overhead_frames, c1.timing.frame_rate);
+    if (due2) advance(s.side_frames, c2.timing.frame_rate);
+  }
+  ImagePoints img = s.overhead_frames.delivered(c1.timing.latency, s.frame_overhead);
+  img.K = s.side_frames.delivered(c2.timing.latency, s.frame_side).K;
+  return img;
+}
+
+}  // namespace
+
 void stage_measure(const Model& m, State& s) {
   // The digital image changes only when a mark crosses a pixel: between crossings the
   // recovered joints are the same numbers, so they are recomputed only on change.
   // The cameras see the true robot; the desired image is drawn with the nominal one.
   s.origins = forward_kinematics(s.robot, s.q);
-  ImagePoints noise;
-  const bool noisy = m.errors.image_noise.enabled;
-  if (noisy) noise = draw_image_noise(m.errors.image_noise, m.cameras, s.rng_image);
-  const ImagePoints img = project(m.cameras, s.origins, noisy ? &noise : nullptr);
+  const ImagePoints img = delivered_image(m, s);
   if (s.step == 0 || !(img == s.img))
     s.q_img = joints_from_image(m.robot, m.cameras, img, s.step == 0 ? s.q : s.q_img);
   s.img = img;

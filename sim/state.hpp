@@ -5,7 +5,23 @@
 #include "sim/random.hpp"
 #include "sim/trajectory.hpp"
 
+#include <array>
+
 namespace vservo {
+
+// The frames a camera has captured and not yet delivered: a ring of the last latency + 1.
+struct FrameQueue {
+  std::array<ImagePoints, CameraTiming::kMaxLatency + 1> frames;
+  long captured = 0;       // frames captured so far
+  double next_time = 0.0;  // s, when the next frame is due
+
+  // The frame `latency` frames before the newest (the first one until enough are in).
+  const ImagePoints& delivered(int latency, long& index) const {
+    index = std::max(0L, captured - 1 - latency);
+    return frames[static_cast<std::size_t>(index) % frames.size()];
+  }
+  void push(const ImagePoints& p) { frames[static_cast<std::size_t>(captured++) % frames.size()] = p; }
+};
 
 struct State {
   long step = 0;     // step index k
@@ -21,6 +37,10 @@ struct State {
   Reference ref;            // desired q, qd                      (reference)
   JointOrigins origins;     // true O1, O2, O3, m                 (measure)
   JointOrigins origins_des; // desired O1, O2, O3, m              (measure)
+  FrameQueue overhead_frames;   // captured overhead frames                (measure)
+  FrameQueue side_frames;       // captured side frames                    (measure)
+  long frame_overhead = 0;      // index of the overhead frame delivered   (measure)
+  long frame_side = 0;          // index of the side frame delivered       (measure)
   ImagePoints img;          // digital coordinates of the robot, px        (measure)
   ImagePoints img_des;      // digital coordinates of the desired pose, px (measure)
   Vec3 q_img = Vec3::Zero();               // joints seen by the cameras (unwrapped)       (measure)

@@ -1,0 +1,65 @@
+// Camera timing: frames at their own rate, held between frames, delivered with latency.
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <vector>
+
+#include "io/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+struct Row {
+  long step;
+  double t;
+  long frame;
+  vservo::ImagePoints img, shot;  // delivered image, and what the camera would see now
+};
+
+std::vector<Row> trace(const std::vector<std::string>& sets) {
+  const vservo::Model m =
+      vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/traj3.yaml", sets).model;
+  std::vector<Row> rows;
+  vservo::run(m, 1, [&](const vservo::State& s) {
+    rows.push_back({s.step, s.t, s.frame_overhead, s.img, vservo::project(m.cameras, s.origins)});
+  });
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("a camera frame is taken at its rate and held until the next", "[timing]") {
+  // 1 kHz camera, 0.1 ms control: a new frame every 10 steps.
+  const auto rows = trace({"cameras.overhead.frame_rate=1000", "simulation.duration=0.1"});
+  for (const Row& r : rows) {
+    REQUIRE(r.frame == r.step / 10);
+    if (r.step % 10 == 0) REQUIRE(r.img == r.shot);  // taken now
+    else REQUIRE((r.img.I1 == rows[static_cast<std::size_t>(r.step - r.step % 10)].img.I1 &&
+                  r.img.J2 == rows[static_cast<std::size_t>(r.step - r.step % 10)].img.J2));
+  }
+}
+
+TEST_CASE("latency delivers the frame taken N frames before the newest", "[timing]") {
+  constexpr int kLatency = 3;
+  const auto rows = trace({"cameras.overhead.frame_rate=1000",
+                           "cameras.overhead.latency=" + std::to_string(kLatency),
+                           "simulation.duration=0.2"});
+  std::map<long, vservo::ImagePoints> taken;  // frame index -> what the camera saw then
+  for (const Row& r : rows)
+    if (r.step % 10 == 0) taken[r.step / 10] = r.shot;
+  for (const Row& r : rows) {
+    const long newest = r.step / 10;
+    const long want = std::max(0L, newest - kLatency);
+    REQUIRE(r.frame == want);
+    const vservo::ImagePoints& f = taken.at(want);
+    REQUIRE((r.img.I1 == f.I1 && r.img.J1 == f.J1 && r.img.I2 == f.I2 && r.img.J2 == f.J2));
+  }
+}
+
+TEST_CASE("a latency beyond the frame ring is a one-line error", "[timing]") {
+  CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    latency: 9\n", "f.yaml"),
+                    "f.yaml:3: cameras.side.latency: expected at most 8 frames, got 9");
+  CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    frame_rate: -30\n", "f.yaml"),
+                    "f.yaml:3: cameras.side.frame_rate: expected a number >= 0, got -30");
+}

@@ -63,6 +63,8 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
   std::snprintf(label, sizeof label, "max |e_true|, t >= %g s", m.metrics.transient);
   print_row(label, "rad, rad, m", mt.max_abs_e_true_after);
   print_row("peak |tau|", "N m, N m, N", mt.max_abs_tau);
+  std::snprintf(label, sizeof label, "peak |tau|, t >= %g s", m.metrics.transient);
+  print_row(label, "N m, N m, N", mt.max_abs_tau_after);
   std::snprintf(label, sizeof label, "settling time (band)");
   print_row(label, "s (nan: not settled)", mt.settling_time());
   if (m.limits.torque_enabled) print_row("time saturated", "s", mt.saturated_time());
@@ -108,7 +110,7 @@ struct SweepArgs {
   long seeds = 0;  // 0: from the sweep file, else 1
   int jobs = 0;
   std::string out, shard;
-  bool keep_traces = false, resume = false, quiet = false;
+  bool keep_traces = false, resume = false, quiet = false, dry_run = false;
 };
 
 int cmd_sweep(const SweepArgs& a) {
@@ -125,7 +127,19 @@ int cmd_sweep(const SweepArgs& a) {
   if (!a.shard.empty()) vservo::parse_shard(a.shard, spec.shard, spec.shards);
   spec.keep_traces = a.keep_traces;
   const vservo::Sweep sweep(spec);  // every run decoded: bad input stops here
-  const std::string dir = a.out.empty() ? "runs/sweep_" + sweep.scenario_of(0).model.name : a.out;
+  const std::string dir =
+      a.out.empty() ? "runs/sweep_" + (sweep.runs().empty() ? std::string("empty")
+                                                             : sweep.scenario_of(0).model.name)
+                    : a.out;
+  if (a.dry_run) {
+    std::printf("sweep %s: %ld runs in all, %zu in shard %d/%d, into %s\n", spec.scenario.c_str(),
+                sweep.total_runs(), sweep.runs().size(), spec.shard, spec.shards, dir.c_str());
+    for (const auto& ax : spec.axes)
+      std::printf("  axis %s: %zu values (%s ... %s)\n", ax.key.c_str(), ax.values.size(),
+                  ax.values.front().c_str(), ax.values.back().c_str());
+    std::printf("  seeds per grid point: %ld; every run decoded: ok\n", spec.seeds);
+    return 0;
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -219,7 +233,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   sweep->add_option("--range", sw.ranges, "Axis key.path=start:stop:step (repeatable)")
       ->allow_extra_args(false);
-  sweep->add_option("--seeds", sw.seeds, "Seeds per grid point (default 1)")
+  sweep->add_option("--seeds", sw.seeds,
+                    "Seeds per grid point (default: the sweep file's `seeds`, else 1)")
       ->check(CLI::PositiveNumber);
   sweep->add_option("-j,--jobs", sw.jobs, "Parallel runs (default: all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -230,6 +245,7 @@ int main(int argc, char** argv) {
   sweep->add_flag("--keep-traces", sw.keep_traces, "Write each run's CSV under DIR/traces/");
   sweep->add_flag("--resume", sw.resume, "Skip runs already in DIR's summary");
   sweep->add_flag("-q,--quiet", sw.quiet, "No progress, no summary");
+  sweep->add_flag("--dry-run", sw.dry_run, "Check every run and print the plan; run nothing");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;

@@ -28,6 +28,7 @@ nlohmann::json metrics_json(const RunResult& r) {
       {"max_abs_e_true", arr(m.max_abs_e_true)},
       {"max_abs_e_true_after_transient", arr(m.max_abs_e_true_after)},
       {"peak_abs_tau", arr(m.max_abs_tau)},
+      {"peak_abs_tau_after_transient", arr(m.max_abs_tau_after)},
       {"settling_time", arr(m.settling_time())},
       {"saturated_time", arr(m.saturated_time())},
       {"fault_detected_at", arr(m.detected.unaryExpr([](double v) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -60,7 +61,12 @@ std::vector<std::string> range_values(double start, double stop, double step,
   constexpr long kMaxValues = 1000000;
   if (count > kMaxValues) bad(where, "more than a million values");
   std::vector<std::string> out;
-  for (long i = 0; i < count; ++i) out.push_back(number_text(start + static_cast<double>(i) * step));
+  for (long i = 0; i < count; ++i) {
+    // 12 significant digits: 0.1 + 2 x 0.1 is 0.3 here, not 0.30000000000000004
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", start + static_cast<double>(i) * step);
+    out.push_back(number_text(std::stod(buf)));
+  }
   return out;
 }
 
@@ -76,6 +82,7 @@ const MetricColumn kMetricColumns[] = {
     {"max_abs_e_true_after", [](const RunResult& r) { return r.metrics.max_abs_e_true_after; }},
     {"settling_time", [](const RunResult& r) { return r.metrics.settling_time(); }},
     {"peak_abs_tau", [](const RunResult& r) { return r.metrics.max_abs_tau; }},
+    {"peak_abs_tau_after", [](const RunResult& r) { return r.metrics.max_abs_tau_after; }},
     {"saturated_time", [](const RunResult& r) { return r.metrics.saturated_time(); }},
     {"fault_detected_at", [](const RunResult& r) {
        return Vec3(r.metrics.detected.unaryExpr(
@@ -120,6 +127,7 @@ nlohmann::json manifest_json(const Sweep& sw) {
           {"seeds", sp.seeds},
           {"base_seed", sw.base_seed()},
           {"total_runs", sw.total_runs()},
+          {"parameters", sw.base_parameters()},
           {"shard", std::to_string(sp.shard) + "/" + std::to_string(sp.shards)},
           {"columns", sw.header()}};
 }
@@ -238,7 +246,8 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
 
 bool is_sweep_file(const std::filesystem::path& file) {
   const cfg::Node root = cfg::parse_text(read_text(file), file.string());
-  return root.kind == cfg::Node::Kind::map && root.find("axes") != nullptr;
+  return root.kind == cfg::Node::Kind::map &&
+         (root.find("axes") != nullptr || root.find("scenario") != nullptr);
 }
 
 SweepSpec load_sweep_file(const std::filesystem::path& file) {
@@ -319,8 +328,13 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
   for (const auto& s : spec_.sets) cfg::apply_override(root, s);
   const Scenario base = decode_scenario(root, spec_.scenario);
   base_seed_ = base.model.seed;
-  for (const auto& a : spec_.axes)
+  base_parameters_ = base.resolved;
+  for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
+    const SweepAxis& a = spec_.axes[i];
     if (a.values.empty()) bad(a.flag, "empty axis");
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec_.axes[j].key == a.key) bad(a.flag, "'" + a.key + "' is already an axis (" + spec_.axes[j].flag + ")");
+  }
 
   long points = 1;
   for (const auto& a : spec_.axes) points *= static_cast<long>(a.values.size());
@@ -387,7 +401,11 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
     } catch (const std::exception&) {
       bad((dir / "manifest.json").string(), "unreadable: cannot resume this folder");
     }
-    if (old != man) bad(dir.string(), "holds a different sweep (manifest.json differs): cannot resume");
+    // The same sweep: everything but how the scenario's path was spelled.
+    nlohmann::json a = old, b = man;
+    a.erase("scenario");
+    b.erase("scenario");
+    if (a != b) bad(dir.string(), "holds a different sweep (manifest.json differs): cannot resume");
   } else {
     AtomicFile f(manifest);
     f.write(man.dump(2) + "\n");
@@ -417,6 +435,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
   out.skipped = static_cast<long>(sweep.runs().size() - pending.size());
   Journal rows(journal), times(timing_journal);
   std::mutex mu;
+  std::condition_variable cv;  // a run finished: the main thread reports without polling
   std::atomic<std::size_t> next{0};
   std::atomic<long> finished{0}, diverged{0}, steps{0};
   std::exception_ptr failure;
@@ -457,10 +476,12 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
         diverged += r.diverged ? 1 : 0;
         steps += r.steps;
         ++finished;
+        cv.notify_one();
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!failure) failure = std::current_exception();
         next = pending.size();  // stop handing out runs
+        cv.notify_one();
         return;
       }
     }
@@ -475,13 +496,17 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
       progress({finished.load(), static_cast<long>(pending.size()),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
   };
-  while (finished.load() < static_cast<long>(pending.size()) && !(stop && *stop)) {
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      if (failure) break;
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    const auto all_done = [&] {
+      return finished.load() >= static_cast<long>(pending.size()) || failure || (stop && *stop);
+    };
+    while (!all_done()) {
+      cv.wait_for(lock, std::chrono::milliseconds(200), all_done);
+      lock.unlock();
+      report();
+      lock.lock();
     }
-    report();
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   for (auto& t : pool) t.join();
   report();
@@ -512,6 +537,11 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
   std::map<long, std::string> rows, timing_rows;
   std::string header;
   long total = 0;
+  std::error_code ec;
+  for (const auto& d : dirs)
+    if (fs::weakly_canonical(d, ec) == fs::weakly_canonical(out, ec))
+      bad(out.string(), "is one of the folders being merged: choose another --out");
+  std::string scenario_path;
   for (const auto& d : dirs) {
     const fs::path mp = d / "manifest.json", sp = d / "summary.csv";
     if (!fs::exists(mp)) bad(mp.string(), "missing: not a sweep folder");
@@ -521,6 +551,8 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
     int k = 0, n = 0;
     parse_shard(shard, k, n);
     m.erase("shard");
+    if (scenario_path.empty()) scenario_path = m.value("scenario", "");
+    m.erase("scenario");
     if (first.is_null()) {
       first = m;
       shard_seen.assign(static_cast<std::size_t>(n), false);
@@ -552,6 +584,7 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
     bad("merge", std::to_string(rows.size()) + " runs found, the sweep has " + std::to_string(total));
   fs::create_directories(out);
   nlohmann::json m = first;
+  m["scenario"] = scenario_path;
   m["shard"] = "1/1";
   AtomicFile mf(out / "manifest.json");
   mf.write(m.dump(2) + "\n");

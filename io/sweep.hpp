@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,7 @@ class Sweep {
   const std::vector<SweepRun>& runs() const { return runs_; }  // this shard's
   const Scenario& scenario_of(std::size_t i) const { return scenarios_[i]; }
   std::uint64_t base_seed() const { return base_seed_; }
+  const nlohmann::json& base_parameters() const { return base_parameters_; }
 
   // The summary header, and the row of one finished run.
   std::vector<std::string> header() const;
@@ -72,6 +74,7 @@ class Sweep {
   SweepSpec spec_;
   long total_ = 0;
   std::uint64_t base_seed_ = 0;
+  nlohmann::json base_parameters_;
   std::vector<SweepRun> runs_;
   std::vector<Scenario> scenarios_;
 };

@@ -32,8 +32,10 @@ void accumulate(Metrics& m, const Model& model, const State& s) {
   m.sum_sq_e += s.e.cwiseAbs2();
   const Vec3 e_true = (s.ref.q - s.q).cwiseAbs();
   m.max_abs_e_true = m.max_abs_e_true.cwiseMax(e_true);
-  if (s.t >= model.metrics.transient)
+  if (s.t >= model.metrics.transient) {
     m.max_abs_e_true_after = m.max_abs_e_true_after.cwiseMax(e_true);
+    m.max_abs_tau_after = m.max_abs_tau_after.cwiseMax(s.tau.cwiseAbs());
+  }
   m.max_abs_tau = m.max_abs_tau.cwiseMax(s.tau.cwiseAbs());
   m.false_alarms = s.false_alarms;
   m.t_switch = s.t_switch;

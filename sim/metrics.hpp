@@ -15,6 +15,7 @@ struct Metrics {
   Vec3 max_abs_e_true = Vec3::Zero();     // max |q_des - q|, whole run
   Vec3 max_abs_e_true_after = Vec3::Zero();  // max |q_des - q| for t >= transient
   Vec3 max_abs_tau = Vec3::Zero();        // peak |tau| applied, N m, N m, N
+  Vec3 max_abs_tau_after = Vec3::Zero();  // the same for t >= transient
   Vec3 last_outside = Vec3::Constant(-1.0);  // s, last time |e_true| > settling band; -1: never
   Vec3 saturated_steps = Vec3::Zero();    // steps with |tau_cmd| above the torque limit
   Vec3 detected = Vec3::Constant(-1.0);   // s, when a sensor fault was declared; -1: never

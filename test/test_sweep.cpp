@@ -57,6 +57,8 @@ TEST_CASE("grid and range axes parse into their values", "[sweep]") {
   const auto r = vservo::parse_range("simulation.step=2e-4:2e-5:-6e-5");
   CHECK(r.values.size() == 4);  // 2e-4, 1.4e-4, 8e-5, 2e-5: the stop is reached
   CHECK(std::stod(r.values.back()) == Approx(2e-5));
+  // Range values print as the decimals a user would write, not 0.30000000000000004.
+  CHECK(vservo::parse_range("a=0.1:0.3:0.1").values == std::vector<std::string>{"0.1", "0.2", "0.3"});
   int k = 0, n = 0;
   vservo::parse_shard("2/3", k, n);
   CHECK(k == 2);
@@ -79,6 +81,11 @@ TEST_CASE("bad sweep input is a one-line error before any run", "[sweep][errors]
   sp.axes.push_back(vservo::parse_grid("controller.kpp.0=1"));
   CHECK(error_of([&] { vservo::Sweep s(sp); }) ==
         "--grid controller.kpp.0=1: controller.kpp: unknown key (did you mean 'controller.kp'?)");
+  sp = small_spec();
+  sp.axes.push_back(vservo::parse_grid("controller.kp.0=5,6"));
+  CHECK(error_of([&] { vservo::Sweep s(sp); }) ==
+        "--grid controller.kp.0=5,6: 'controller.kp.0' is already an axis (--grid "
+        "controller.kp.0=2000,4000)");
   sp = small_spec();
   sp.axes.push_back(vservo::parse_grid("controller.kd.2=100,fast"));
   CHECK(error_of([&] { vservo::Sweep s(sp); }) ==
@@ -144,6 +151,8 @@ TEST_CASE("a sweep gives the same summary for any number of jobs, after a resume
   CHECK(vservo::merge_sweeps(shards, m.path / "merged") == sw.total_runs());
   CHECK(slurp(m.path / "merged" / "summary.csv") == ref);
   CHECK(slurp(m.path / "merged" / "manifest.json") == slurp(a.path / "manifest.json"));
+  CHECK_THROWS_WITH(vservo::merge_sweeps(shards, shards[0]),
+                    Catch::Contains("is one of the folders being merged"));
   shards.pop_back();
   CHECK_THROWS_WITH(vservo::merge_sweeps(shards, m.path / "merged2"),
                     Catch::Contains("shard 3/3 is missing"));

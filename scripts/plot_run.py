@@ -2,7 +2,7 @@
 """Plot vservo-sim runs as the figures of W. Tang's 2001 thesis.
 
 Usage:
-    scripts/plot_run.py RUN.csv [-o OUT.png] [--time T0:T1] [--no-dynamics]
+    scripts/plot_run.py RUN.csv [-o OUT.png] [--time T0:T1] [--no-dynamics] [--image-errors]
     scripts/plot_run.py A.csv B.csv [C.csv ...] [-o OUT.png] [--labels "dt 0.1 ms" "dt 0.08 ms"]
 
 One run: OUT.png gets figure 1 (as thesis Fig 5.2-1), a 2x3 grid:
@@ -14,6 +14,9 @@ One run: OUT.png gets figure 1 (as thesis Fig 5.2-1), a 2x3 grid:
 and OUT_dynamics.png figure 2 (as thesis Fig 5.2-2), a 3x3 grid: joint velocities,
 accelerations and torques/forces, with the disturbance tau_dist overlaid when the CSV has
 it and it is not zero, and the time the torque was saturated shaded when it has sat1..3.
+With --image-errors also OUT_image_errors.png (as thesis Figs 5.8-2 and 5.9-2): the
+coordinate errors of O1 and O2 in the overhead camera's image, I1 - I1_des, J1 - J1_des,
+I2 - I2_des, J2 - J2_des (px) versus time.
 Default OUT: the CSV path with .png (RUN.png, RUN_dynamics.png).
 
 Several runs: the same figures with every run overlaid, one colour a run, a legend with
@@ -32,6 +35,18 @@ Options:
     --no-dynamics       skip figure 2
     --robust-y          limit the dynamics panels' y range to the 0.1-99.9 % quantiles
                         (start-up spikes are then clipped; the panel says by how much)
+    --image-errors      also draw the O1/O2 image coordinate errors (OUT_image_errors.png)
+    --dpi N             resolution of raster outputs (default 110)
+    --full-resolution   draw every row; by default a time series longer than 2 x 1000
+                        points is reduced to the minimum and maximum of each of 1000 time
+                        buckets (several per pixel column: single-step spikes stay
+                        visible) and a path (3-D trajectory, image trajectory) to at most
+                        4000 points after dropping repeated pixels
+
+The drawing functions can be used from other scripts (scripts/thesis_report.py does):
+Run(path, columns=None), draw_fig1, draw_fig2, draw_image_errors, save_all, envelope; the
+module globals DPI, BUCKETS and PATH_POINTS set the resolution and the decimation, and
+LAYOUT = None swaps the constrained layout for fixed margins (faster, for batches).
 
 Exit codes: 0 done; 1 cannot write the output; 2 bad input (missing file, missing column,
 unparsable CSV, bad option): one line on stderr naming the file and the column, nothing
@@ -85,10 +100,20 @@ FIG1_SIZE = (12.0, 7.0)
 FIG2_SIZE = (12.0, 8.5)
 DPI = 110
 DENSE = 20000  # points above which lines are rasterised in vector outputs
+BUCKETS = 1000  # time buckets of the min/max decimation of time series (None: draw all)
+PATH_POINTS = 4000  # at most this many points of a path (3-D and image trajectories)
+LAYOUT = "constrained"  # None: fixed margins (MARGINS), about twice as fast to render
+MARGINS = {  # subplots_adjust of each figure when LAYOUT is None
+    "fig1": dict(left=0.08, right=0.985, bottom=0.075, top=0.905, wspace=0.3, hspace=0.33),
+    "fig2": dict(left=0.075, right=0.985, bottom=0.06, top=0.925, wspace=0.26, hspace=0.22),
+    "image_errors": dict(left=0.07, right=0.985, bottom=0.09, top=0.89, wspace=0.16,
+                         hspace=0.22),
+}
 
 # Columns without which the figures cannot be drawn. Everything else is optional.
 REQUIRED_FIG1 = ["t", "x", "y", "z", "I1", "J1", "I2", "J2", "e1", "e2", "e3"]
 REQUIRED_FIG2 = ["t"] + [f"{k}{j}" for k in ("qd", "qdd", "tau") for j in (1, 2, 3)]
+REQUIRED_IMAGE_ERRORS = ["t"] + [f"{c}{m}{d}" for m in "12" for c in "IJ" for d in ("", "_des")]
 
 ANGLE_UNITS = {"q": "rad", "qd": "rad/s", "qdd": "rad/s$^2$", "tau": "N m"}
 LINEAR_UNITS = {"q": "m", "qd": "m/s", "qdd": "m/s$^2$", "tau": "N"}
@@ -111,9 +136,10 @@ def unit(kind, joint):
 class Run:
     """One CSV loaded into arrays, plus its sidecar when there is one."""
 
-    def __init__(self, path):
+    def __init__(self, path, columns=None):
+        """columns: read only these (those the file has; faster on long runs)."""
         self.path = path
-        self.cols = read_csv(path)
+        self.cols = read_csv(path, columns)
         self.n = len(self.cols["t"]) if "t" in self.cols else 0
         self.meta = read_sidecar(path)
         self.label = None
@@ -174,19 +200,25 @@ def fmt_t(value):
     return "-inf" if value is None else f"{value:g}"
 
 
-def read_csv(path):
-    """Header line of names, then numbers: a dict name -> float array (read once)."""
+def read_csv(path, columns=None):
+    """Header line of names, then numbers: a dict name -> float array (read once).
+    columns: only these names (the ones the header has), in one pass."""
     try:
         with open(path, "r", encoding="utf-8", newline="") as f:
             header = f.readline()
             if not header.strip():
                 raise InputError(f"{path}: empty file (no header line)")
             names = [h.strip().strip('"').strip() for h in header.strip().split(",")]
+            usecols = None
+            if columns is not None:
+                want = set(columns)
+                usecols = [i for i, n in enumerate(names) if n in want]
             import warnings
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")  # "input contained no data"
                 try:
-                    data = np.loadtxt(f, delimiter=",", dtype=float, ndmin=2)
+                    data = np.loadtxt(f, delimiter=",", dtype=float, ndmin=2,
+                                      usecols=usecols)
                 except ValueError as exc:
                     raise InputError(f"{path}: {locate_bad_row(path, names, exc)}")
     except FileNotFoundError:
@@ -199,12 +231,13 @@ def read_csv(path):
         raise InputError(f"{path}: cannot read: {exc.strerror or exc}")
     if data.size == 0 or data.shape[0] == 0:
         raise InputError(f"{path}: no data rows after the header")
-    if data.shape[1] != len(names):
+    if usecols is None and data.shape[1] != len(names):
         raise InputError(f"{path}: header has {len(names)} columns but the rows have "
                          f"{data.shape[1]}")
     data[~np.isfinite(data)] = np.nan  # inf (a diverged run) would break autoscaling
     cols = {}
-    for i, name in enumerate(names):
+    for i, name in ((i, names[c]) for i, c in enumerate(usecols)) if usecols is not None \
+            else enumerate(names):
         if name and name not in cols:
             cols[name] = data[:, i]
     return cols
@@ -288,12 +321,70 @@ def line_kw(n, vector):
     return {"rasterized": True} if (vector and n > DENSE) else {}
 
 
+def envelope(t, y, buckets=None):
+    """Min/max decimation of a time series for drawing: the samples are cut into `buckets`
+    equal runs and each run is replaced by its minimum and its maximum sample, in time
+    order, so a one-sample spike survives. Short series are returned as they are.
+    buckets: default BUCKETS; None (or BUCKETS None) draws every sample."""
+    if buckets is None:
+        buckets = BUCKETS
+    n = len(y)
+    if not buckets or n <= 2 * buckets:
+        return t, y
+    size = -(-n // buckets)
+    nb = n // size
+    m = nb * size
+    block = y[:m].reshape(nb, size)
+    if np.isnan(block).any():  # NaN would win argmin/argmax; it stays visible as a gap
+        filled = np.where(np.isnan(block), np.nanmean(y) if np.isfinite(y).any() else 0.0,
+                          block)
+    else:
+        filled = block
+    lo = filled.argmin(axis=1)
+    hi = filled.argmax(axis=1)
+    base = np.arange(nb) * size
+    idx = np.empty(2 * nb + (n - m), dtype=np.intp)
+    idx[0:2 * nb:2] = base + np.minimum(lo, hi)
+    idx[1:2 * nb:2] = base + np.maximum(lo, hi)
+    idx[2 * nb:] = np.arange(m, n)
+    return t[idx], y[idx]
+
+
+def thin_path(*arrays, max_points=None):
+    """Points of a path for drawing: consecutive repeats dropped (a digital image holds
+    still for many steps), then every k-th point so at most max_points remain (the last
+    point kept)."""
+    if max_points is None:
+        max_points = PATH_POINTS
+    n = len(arrays[0])
+    if not max_points or n <= max_points:
+        return arrays
+    keep = np.ones(n, dtype=bool)
+    same = np.ones(n - 1, dtype=bool)
+    for a in arrays:
+        same &= a[1:] == a[:-1]
+    keep[1:] = ~same
+    idx = np.flatnonzero(keep)
+    if idx.size > max_points:
+        idx = idx[::-(-idx.size // max_points)]
+    if idx[-1] != n - 1:
+        idx = np.append(idx, n - 1)
+    return tuple(a[idx] for a in arrays)
+
+
+def new_figure(size, kind):
+    fig = Figure(figsize=size, dpi=DPI, layout=LAYOUT)
+    if LAYOUT is None:
+        fig.subplots_adjust(**MARGINS[kind])
+    return fig
+
+
 def panel_title(ax, text):
     ax.set_title(text, fontsize=10, loc="left")
 
 
 def draw_fig1(runs, title, vector):
-    fig = Figure(figsize=FIG1_SIZE, dpi=DPI, layout="constrained")
+    fig = new_figure(FIG1_SIZE, "fig1")
     gs = fig.add_gridspec(2, 3)
     ax_a = fig.add_subplot(gs[0, 0], projection="3d")
     ax_b = fig.add_subplot(gs[0, 1])
@@ -305,11 +396,12 @@ def draw_fig1(runs, title, vector):
 
     # (a) end point in the base frame
     if all(first.has(c) for c in ("x_des", "y_des", "z_des")):
-        ax_a.plot(first["x_des"], first["y_des"], first["z_des"], "k--", lw=0.8, zorder=5,
-                  label="desired" + (f" ({first.label})" if many else ""))
+        ax_a.plot(*thin_path(first["x_des"], first["y_des"], first["z_des"]), "k--", lw=0.8,
+                  zorder=5, label="desired" + (f" ({first.label})" if many else ""))
     for k, r in enumerate(runs):
-        ax_a.plot(r["x"], r["y"], r["z"], color=colours(k), lw=1.0, alpha=0.85 if many else 1,
-                  label=r.label if many else "actual", **line_kw(r.n, vector))
+        ax_a.plot(*thin_path(r["x"], r["y"], r["z"]), color=colours(k), lw=1.0,
+                  alpha=0.85 if many else 1, label=r.label if many else "actual",
+                  **line_kw(r.n, vector))
     i0 = np.flatnonzero(np.isfinite(first["x"]))
     if i0.size:
         i0 = i0[0]
@@ -330,11 +422,12 @@ def draw_fig1(runs, title, vector):
                            (ax_c, "2", "(c) O2 (prismatic axis) in the image")):
         ci, cj = "I" + mark, "J" + mark
         if first.has(ci + "_des") and first.has(cj + "_des"):
-            ax.plot(first[ci + "_des"], first[cj + "_des"], "k--", lw=0.8, zorder=5,
-                    label="desired" + (f" ({first.label})" if many else ""))
+            ax.plot(*thin_path(first[ci + "_des"], first[cj + "_des"]), "k--", lw=0.8,
+                    zorder=5, label="desired" + (f" ({first.label})" if many else ""))
         for k, r in enumerate(runs):
-            ax.plot(r[ci], r[cj], color=colours(k), lw=1.0, alpha=0.85 if many else 1,
-                    label=r.label if many else "actual", **line_kw(r.n, vector))
+            ax.plot(*thin_path(r[ci], r[cj]), color=colours(k), lw=1.0,
+                    alpha=0.85 if many else 1, label=r.label if many else "actual",
+                    **line_kw(r.n, vector))
         ok = np.flatnonzero(np.isfinite(first[ci]) & np.isfinite(first[cj]))
         if ok.size:
             ax.plot(first[ci][ok[0]], first[cj][ok[0]], "ko", ms=3.5, label="start")
@@ -350,11 +443,11 @@ def draw_fig1(runs, title, vector):
         scale, yunit = (1000.0, "mm") if j == 3 else (1.0, "rad")
         for k, r in enumerate(runs):
             c = colours(k)
-            ax.plot(r["t"], r[f"e{j}"] * scale, color=c, lw=1.1, alpha=0.85 if many else 1,
-                    zorder=3, **line_kw(r.n, vector))
+            ax.plot(*envelope(r["t"], r[f"e{j}"] * scale), color=c, lw=1.1,
+                    alpha=0.85 if many else 1, zorder=3, **line_kw(r.n, vector))
             if r.has(f"e_true{j}"):  # on top, thin and light, else the e band hides it
-                ax.plot(r["t"], r[f"e_true{j}"] * scale, color=true_colour(k, many), lw=0.7,
-                        zorder=4, **line_kw(r.n, vector))
+                ax.plot(*envelope(r["t"], r[f"e_true{j}"] * scale), color=true_colour(k, many),
+                        lw=0.7, zorder=4, **line_kw(r.n, vector))
         ax.axhline(0.0, color="0.5", lw=0.5, zorder=1)
         ax.set_xlabel("t (s)")
         ax.set_ylabel(f"e{j} ({yunit})")
@@ -391,7 +484,7 @@ def robust_limits(ax, series):
 
 
 def draw_fig2(runs, title, vector, robust):
-    fig = Figure(figsize=FIG2_SIZE, dpi=DPI, layout="constrained")
+    fig = new_figure(FIG2_SIZE, "fig2")
     axes = fig.subplots(3, 3, sharex=True)
     many = len(runs) > 1
     first = runs[0]
@@ -404,24 +497,25 @@ def draw_fig2(runs, title, vector, robust):
             ax = axes[row, j - 1]
             shown = []
             if desired and first.has(f"{desired}{j}"):
-                ax.plot(first["t"], first[f"{desired}{j}"], "k--", lw=0.8, zorder=4)
+                ax.plot(*envelope(first["t"], first[f"{desired}{j}"]), "k--", lw=0.8, zorder=4)
                 any_des = True
             for k, r in enumerate(runs):
                 c = colours(k)
                 y = r[f"{kind}{j}"]
                 shown.append(y)
-                ax.plot(r["t"], y, color=c, lw=0.9, alpha=0.85 if many else 1, zorder=3,
-                        **line_kw(r.n, vector))
+                ax.plot(*envelope(r["t"], y), color=c, lw=0.9, alpha=0.85 if many else 1,
+                        zorder=3, **line_kw(r.n, vector))
                 if kind == "tau":
                     d = r.cols.get(f"tau_dist{j}")
                     if d is not None and np.nanmax(np.abs(d), initial=0.0) > 0:
-                        ax.plot(r["t"], d, color=c if many else "C3", lw=0.8, ls=":",
-                                zorder=5, **line_kw(r.n, vector))
+                        ax.plot(*envelope(r["t"], d), color=c if many else "C3", lw=0.8,
+                                ls=":", zorder=5, **line_kw(r.n, vector))
                         shown.append(d)
                         any_dist = True
                     s = r.cols.get(f"sat{j}")
                     if s is not None and np.nanmax(s, initial=0.0) > 0.5:
-                        ax.fill_between(r["t"], 0, 1, where=s > 0.5, step="post",
+                        ts, ss = envelope(r["t"], s)
+                        ax.fill_between(ts, 0, 1, where=ss > 0.5, step="post",
                                         transform=ax.get_xaxis_transform(),
                                         color=c if many else "C3", alpha=0.12, lw=0, zorder=1)
                         any_sat = True
@@ -457,6 +551,37 @@ def draw_fig2(runs, title, vector, robust):
     return fig
 
 
+IMAGE_ERRORS_SIZE = (12.0, 6.0)
+
+
+def draw_image_errors(runs, title, vector):
+    """Thesis Figs 5.8-2/5.9-2: the coordinate errors of O1 and O2 in the overhead image,
+    actual minus desired, in px, a 2x2 grid (I1, J1 / I2, J2). Several runs overlaid."""
+    fig = new_figure(IMAGE_ERRORS_SIZE, "image_errors")
+    axes = fig.subplots(2, 2, sharex=True)
+    many = len(runs) > 1
+    panels = (("I", "1", "(a) O1: I1 - I1_des"), ("J", "1", "(b) O1: J1 - J1_des"),
+              ("I", "2", "(c) O2: I2 - I2_des"), ("J", "2", "(d) O2: J2 - J2_des"))
+    for ax, (c, m, what) in zip(axes.flat, panels):
+        for k, r in enumerate(runs):
+            d = r[c + m] - r[c + m + "_des"]
+            ax.plot(*envelope(r["t"], d), color=colours(k), lw=0.9, alpha=0.8 if many else 1,
+                    zorder=3 + (len(runs) - k), drawstyle="steps-post",
+                    **line_kw(r.n, vector))
+        ax.axhline(0.0, color="0.5", lw=0.5, zorder=1)
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.grid(True, lw=0.3, alpha=0.6)
+        ax.set_ylabel(f"{c}{m} - {c}{m}_des (px)")
+        panel_title(ax, what)
+    for ax in axes[1]:
+        ax.set_xlabel("t (s)")
+    if many:
+        axes[0, 0].legend(handles=run_handles(runs), fontsize=7, loc="best")
+    fig.suptitle(title + ": image coordinate errors of O1 and O2 (actual - desired)",
+                 fontsize=12)
+    return fig
+
+
 # ----------------------------------------------------------------------------- output
 
 def output_paths(args, runs):
@@ -476,6 +601,8 @@ def output_paths(args, runs):
         raise InputError(f"{out}: unsupported image format '{ext}' "
                          f"(use one of {', '.join('.' + s for s in sorted(supported))})")
     paths = [out] + ([] if args.no_dynamics else [root + "_dynamics" + ext])
+    if args.image_errors:
+        paths.append(root + "_image_errors" + ext)
     inputs = {os.path.realpath(r.path) for r in runs}
     inputs |= {os.path.realpath(os.path.splitext(r.path)[0] + ".json") for r in runs}
     for p in paths:
@@ -553,7 +680,24 @@ def build_parser():
     p.add_argument("--no-dynamics", action="store_true", help="skip figure 2")
     p.add_argument("--robust-y", action="store_true",
                    help="clip the dynamics panels' y range to the 0.1-99.9%% quantiles")
+    p.add_argument("--image-errors", action="store_true",
+                   help="also draw the O1/O2 image coordinate errors (I - I_des, J - J_des, "
+                        "px) to OUT_image_errors.png (thesis Figs 5.8-2, 5.9-2)")
+    p.add_argument("--dpi", type=dpi_value, metavar="N",
+                   help=f"resolution of raster outputs (default {DPI})")
+    p.add_argument("--full-resolution", action="store_true",
+                   help="draw every row (no min/max decimation of long runs)")
     return p
+
+
+def dpi_value(text):
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}': expected a whole number")
+    if not 10 <= value <= 1200:
+        raise argparse.ArgumentTypeError(f"'{text}': expected 10 .. 1200")
+    return value
 
 
 def fail(msg, code):
@@ -562,12 +706,18 @@ def fail(msg, code):
 
 
 def main(argv=None):
+    global DPI, BUCKETS, PATH_POINTS
     args = build_parser().parse_args(argv)
+    if args.dpi:
+        DPI = args.dpi
+    if args.full_resolution:
+        BUCKETS = PATH_POINTS = None
     if args.labels is not None and len(args.labels) != len(args.csv):
         return fail(f"--labels: {len(args.labels)} labels for {len(args.csv)} CSV files", 2)
     try:
         runs = [Run(path) for path in args.csv]
-        required = REQUIRED_FIG1 + ([] if args.no_dynamics else REQUIRED_FIG2)
+        required = (REQUIRED_FIG1 + ([] if args.no_dynamics else REQUIRED_FIG2)
+                    + (REQUIRED_IMAGE_ERRORS if args.image_errors else []))
         for r in runs:
             check_columns(r, required)
             if args.time:
@@ -591,6 +741,8 @@ def main(argv=None):
         figs = [(draw_fig1(runs, title, vector), paths[0])]
         if not args.no_dynamics:
             figs.append((draw_fig2(runs, title, vector, args.robust_y), paths[1]))
+        if args.image_errors:
+            figs.append((draw_image_errors(runs, title, vector), paths[-1]))
         save_all(figs, fmt)
     except InputError as exc:
         return fail(str(exc), 2)

@@ -14,6 +14,10 @@ void pd_control(const Controller& c, const Limits& lim, double dt, State& s) {
       qd_meas[i] = s.qd_sens[i];
     }
   }
+  // A joint whose source just changed has no previous error in its new space: its difference
+  // starts from zero there too (a bumpless switch, as the thesis' seamless transition).
+  for (int i = 0; i < 3; ++i)
+    if (s.source[i] != s.source_prev[i]) s.e_prev[i] = s.e[i];
   const bool first = s.step == 0;  // no previous image: the difference starts at zero
   switch (c.edot) {
     case EdotSource::reference:
@@ -30,6 +34,7 @@ void pd_control(const Controller& c, const Limits& lim, double dt, State& s) {
     }
   }
   s.e_prev = s.e;
+  for (int i = 0; i < 3; ++i) s.source_prev[i] = s.source[i];
   s.tau_cmd = c.kp.cwiseProduct(s.e) + c.kd.cwiseProduct(s.edot);
   s.tau = lim.torque_enabled ? Vec3(s.tau_cmd.cwiseMax(-lim.torque).cwiseMin(lim.torque))
                              : s.tau_cmd;

@@ -6,7 +6,8 @@
 
 namespace vservo {
 
-// (source, q_des_img, q_img, ref, q_sens, qd_sens, qd, e_prev, edot) => e, edot, e_prev, tau_cmd, tau
+// (source, source_prev, q_des_img, q_img, ref, q_sens, qd_sens, qd, e_prev, edot)
+//   => e, edot, e_prev, source_prev, tau_cmd, tau
 void pd_control(const Controller& c, const Limits& lim, double dt, State& s);
 
 }  // namespace vservo

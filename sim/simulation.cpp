@@ -105,7 +105,7 @@ State initial_state(const Model& m) {
   s.rng_image = Rng(m.seed, Stream::image_noise);
   s.rng_link = Rng(m.seed, Stream::link_length);
   s.rng_sensors = Rng(m.seed, Stream::sensors);
-  for (int i = 0; i < 3; ++i) s.source[i] = m.sensors.source[i];
+  for (int i = 0; i < 3; ++i) s.source[i] = s.source_prev[i] = m.sensors.source[i];
   return s;
 }
 

@@ -52,6 +52,7 @@ struct State {
   bool faulty[3] = {false, false, false};   // a configured fault is active          (sense)
   Rng rng_sensors;                 // sensor noise and dropout stream                  (sense)
   Source source[3] = {Source::camera, Source::camera, Source::camera};  // per joint   (detect)
+  Source source_prev[3] = {Source::camera, Source::camera, Source::camera};  // (control)
   Vec3 residual = Vec3::Zero();    // |q_sens - q_img|, rad, rad, m                    (detect)
   int over[3] = {0, 0, 0};         // consecutive samples above the threshold          (detect)
   double detected[3] = {-1, -1, -1};  // s, when a fault was declared; -1: not       (detect)

@@ -243,3 +243,20 @@ TEST_CASE("bad fault specs are one-line errors naming key and line", "[faults]")
         "fixture.yaml:2: faults[0].when: unknown key (valid here: joint, mode, probability, "
         "time, value)");
 }
+
+TEST_CASE("switching a joint's source does not kick the differenced error rate", "[faults]") {
+  // The joint-space error before the switch and the image-space error after it differ by the
+  // digitisation; a difference across them would be a (jump / dt) kick.
+  const vservo::Model m = model_of("fig6_3_2.yaml", {"controller.edot=difference",
+                                                     "simulation.duration=1.6"});
+  bool seen_switch = false;
+  vservo::Source before = vservo::Source::sensor;
+  vservo::run(m, 1, [&](const vservo::State& s) {
+    if (s.source[1] != before) {
+      seen_switch = true;
+      CHECK(s.edot[1] == 0.0);
+      before = s.source[1];
+    }
+  });
+  CHECK(seen_switch);
+}

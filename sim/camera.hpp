@@ -3,6 +3,8 @@
 //   I = I0 + Q(x / p),  J = J0 + Q(y / p)   overhead camera, p = object-space pixel size
 //   K = K0 + Q(z / p2)                      side camera
 
+#include <cstdint>
+
 #include "sim/kinematics.hpp"
 
 namespace vservo {
@@ -13,6 +15,15 @@ struct ImagePoints {
   double I2 = 0, J2 = 0;  // O2, overhead camera
   double K = 0;           // ring mark (z of O3), side camera
   bool operator==(const ImagePoints&) const = default;
+};
+
+// A camera measurement from pixels, implemented outside the engine (vision/): it renders what
+// the cameras see of the true joint origins and extracts the marks' image coordinates.
+struct PixelMeasurement {
+  virtual ~PixelMeasurement() = default;
+  // (true origins, the last frame's marks or null, a per-frame noise seed) => marks, px
+  virtual ImagePoints measure(const JointOrigins& origins, const ImagePoints* last,
+                              std::uint64_t frame_seed) const = 0;
 };
 
 // analog coordinate in pixels => integer pixel (nearest: ties away from zero)

@@ -4,6 +4,7 @@
 // loader fills them, nothing in the engine changes them during a run.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -211,6 +212,8 @@ struct MetricsConfig {
   Vec3 settling_band{0.003, 0.003, 0.003};  // |e_true| band for settling time, rad, rad, m
 };
 
+struct PixelMeasurement;  // sim/camera.hpp
+
 struct Model {
   std::string name;
   Robot robot;  // nominal robot: the desired image; the true robot differs by Errors
@@ -224,6 +227,9 @@ struct Model {
   Simulation sim;
   MetricsConfig metrics;
   std::uint64_t seed = 1;  // every random draw of the run derives from it
+  // Measurement from rendered pixels instead of the analytic projection (null: analytic).
+  // Stateless and shared: the engine stays free of any image library.
+  std::shared_ptr<const PixelMeasurement> pixels;
 };
 
 }  // namespace vservo

@@ -44,7 +44,22 @@ ImagePoints delivered_image(const Model& m, State& s) {
     ImagePoints noise;
     const bool noisy = m.errors.image_noise.enabled;
     if (noisy) noise = draw_image_noise(m.errors.image_noise, m.cameras, s.rng_image);
-    const ImagePoints shot = project(m.cameras, s.origins, noisy ? &noise : nullptr);
+    ImagePoints shot;
+    if (m.pixels) {
+      // Rendered: search where the marks were last seen; coordinate noise on what is found.
+      const FrameQueue& q = s.overhead_frames;
+      const ImagePoints* last =
+          q.captured > 0 ? &q.frames[static_cast<std::size_t>(q.captured - 1) % q.frames.size()]
+                         : nullptr;
+      const long frame = std::max(s.overhead_frames.captured, s.side_frames.captured);
+      shot = m.pixels->measure(s.origins, last, stream_seed(m.seed, 1000 + static_cast<std::uint64_t>(frame)));
+      if (noisy) {
+        shot.I1 += noise.I1, shot.J1 += noise.J1, shot.I2 += noise.I2, shot.J2 += noise.J2;
+        shot.K += noise.K;
+      }
+    } else {
+      shot = project(m.cameras, s.origins, noisy ? &noise : nullptr);
+    }
     const auto advance = [&](FrameQueue& q, double rate) {
       q.push(shot);
       // Frame n is due at n / rate; 0: every step.

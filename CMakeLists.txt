@@ -29,6 +29,9 @@ target_link_libraries(vservo_sim PUBLIC Eigen3::Eigen PRIVATE vservo_warnings)
 # The engine never reads errno: let the compiler inline sqrt and friends.
 target_compile_options(vservo_sim PRIVATE -fno-math-errno)
 
+# Synthetic camera images and the measurement of the marks from their pixels (OpenCV).
+add_subdirectory(vision)
+
 # The boundary: scenario files in, CSV and JSON out.
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
@@ -37,7 +40,7 @@ add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(vservo_io PUBLIC vservo::sim nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(vservo_io PUBLIC vservo::sim vservo::vision nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE yaml-cpp vservo_warnings)
 
 add_executable(vservo-sim app/main.cpp)

@@ -4,7 +4,7 @@
 cameras:
   overhead:
     pixel_size: 0.001      # m/px
-    center: [512, 512]     # I0, J0: image of the base axis, px
+    center: [1024, 1024]   # I0, J0: image of the base axis, px (middle of a 2048 px image)
     rounding: nearest      # nearest | floor
   side:
     pixel_size: 0.0005     # m/px

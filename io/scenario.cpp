@@ -1,5 +1,7 @@
 #include "io/scenario.hpp"
 
+#include "vision/render.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -226,6 +228,7 @@ class Reader {
   const Node& anchor() const { return node_ ? *node_ : anchor_; }
   const Node* node(const char* key) const { return node_ ? node_->find(key) : nullptr; }
   std::string sub(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& path() const { return path_; }
   nlohmann::json& out() { return out_; }
 
  private:
@@ -282,7 +285,36 @@ CameraTiming read_timing(Reader& c, CameraTiming t) {
   return t;
 }
 
-Cameras read_cameras(Reader r) {
+// The pixel pipeline of `cameras.measurement: rendered` (vision/render.hpp).
+struct RenderChoice {
+  bool rendered = false;
+  vision::RenderConfig cfg;
+  const Node* node = nullptr;  // where to point errors that concern the whole rendering
+};
+
+vision::RenderConfig read_render(Reader r) {
+  vision::RenderConfig c;
+  const Vec2 ov = r.vector<2>("overhead_size", Vec2(c.overhead_width, c.overhead_height), kPositive);
+  const Vec2 sd = r.vector<2>("side_size", Vec2(c.side_width, c.side_height), kPositive);
+  c.overhead_width = static_cast<int>(ov[0]);
+  c.overhead_height = static_cast<int>(ov[1]);
+  c.side_width = static_cast<int>(sd[0]);
+  c.side_height = static_cast<int>(sd[1]);
+  c.marker_radius = r.number("marker_radius", c.marker_radius, kPositive);
+  c.link_width = r.number("link_width", c.link_width, kNonNegative);
+  c.cylinder_diameter = r.number("cylinder_diameter", c.cylinder_diameter, kPositive);
+  c.ring_width = r.number("ring_width", c.ring_width, kPositive);
+  c.blur_sigma = r.number("blur", c.blur_sigma, kNonNegative);
+  c.pixel_noise = r.number("pixel_noise", c.pixel_noise, kNonNegative);
+  const Vec2 k = r.vector<2>("distortion", Vec2(c.k1, c.k2), Range{-1.0, 1.0});
+  c.k1 = k[0];
+  c.k2 = k[1];
+  if (const std::string bad = vision::check(c); !bad.empty()) cfg::fail(r.anchor(), r.path(), bad);
+  r.finish();
+  return c;
+}
+
+Cameras read_cameras(Reader r, RenderChoice& render) {
   Cameras cams;
   {
     Reader c = r.section("overhead");
@@ -307,6 +339,9 @@ Cameras read_cameras(Reader r) {
   cams.joint2 = r.choice("joint2", cams.joint2,
                          {{"directions", Joint2From::directions},
                           {"inverse_kinematics", Joint2From::inverse_kinematics}});
+  render.rendered = r.choice("measurement", false, {{"analytic", false}, {"rendered", true}});
+  render.node = r.node("render") ? r.node("render") : (r.node("measurement") ? r.node("measurement") : &r.anchor());
+  render.cfg = read_render(r.section("render"));
   r.finish();
   return cams;
 }
@@ -483,7 +518,14 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   top.text("description", "");
   sc.model.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
   sc.model.robot = read_robot(top.section("robot"));
-  sc.model.cameras = read_cameras(top.section("cameras"));
+  RenderChoice render;
+  sc.model.cameras = read_cameras(top.section("cameras"), render);
+  if (render.rendered) {
+    if (const std::string bad = vision::check(render.cfg, sc.model.cameras, sc.model.robot);
+        !bad.empty())
+      cfg::fail(*render.node, "cameras.render", bad);
+    sc.model.pixels = vision::make_pixel_measurement(sc.model.cameras, render.cfg, sc.model.robot);
+  }
   sc.model.controller = read_controller(top.section("controller"));
   sc.model.trajectory = read_trajectory(top.section("trajectory"));
   sc.model.errors = read_errors(top.section("errors"));

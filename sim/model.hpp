@@ -41,8 +41,8 @@ struct CameraTiming {
 
 struct OverheadCamera {
   double pixel_size = 0.001;  // m/px
-  double I0 = 512.0;          // px
-  double J0 = 512.0;          // px
+  double I0 = 1024.0;         // px: the middle of a 2048 px image
+  double J0 = 1024.0;         // px
   Rounding rounding = Rounding::nearest;
   CameraTiming timing;
 };

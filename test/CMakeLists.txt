@@ -5,7 +5,7 @@ find_package(Catch2 2 REQUIRED)
 file(GLOB VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 
 add_executable(vservo-tests ${VSERVO_TEST_SOURCES})
-target_link_libraries(vservo-tests PRIVATE vservo::sim Catch2::Catch2)
+target_link_libraries(vservo-tests PRIVATE vservo::sim vservo::vision Catch2::Catch2)
 if(TARGET vservo_io)
   target_link_libraries(vservo-tests PRIVATE vservo::io)
 endif()

@@ -56,6 +56,8 @@ Cameras cameras_with(Rounding rounding, double p = 0.001, double p2 = 0.0005) {
   c.side.rounding = rounding;
   c.overhead.pixel_size = p;
   c.side.pixel_size = p2;
+  c.overhead.I0 = c.overhead.J0 = 512.0;  // the hand computations below use this centre
+  c.side.K0 = 0.0;
   return c;
 }
 

@@ -35,13 +35,14 @@ add_subdirectory(vision)
 # The boundary: scenario files in, CSV and JSON out.
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
-            io/sidecar.cpp io/sweep.cpp)
+            io/sidecar.cpp io/sweep.cpp io/video.cpp)
 add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 target_link_libraries(vservo_io PUBLIC vservo::sim vservo::vision nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE yaml-cpp vservo_warnings)
+                      PRIVATE yaml-cpp vservo_warnings opencv_imgcodecs opencv_videoio)
 
 add_executable(vservo-sim app/main.cpp)
 target_link_libraries(vservo-sim PRIVATE vservo::io CLI11::CLI11 vservo_warnings)

@@ -18,6 +18,7 @@
 #include "io/scenario.hpp"
 #include "io/sidecar.hpp"
 #include "io/sweep.hpp"
+#include "io/video.hpp"
 #include "io/version.hpp"
 #include "sim/simulation.hpp"
 
@@ -77,12 +78,45 @@ std::string sidecar_path(const std::string& csv) {
   return p.string();
 }
 
+struct ViewArgs {
+  std::string video;
+  double fps = 25.0;
+  std::vector<std::string> snapshots;  // "t=1.5" or "1.5"
+};
+
+std::vector<double> snapshot_times(const std::vector<std::string>& specs) {
+  std::vector<double> ts;
+  for (const auto& s : specs) {
+    const std::string v = s.rfind("t=", 0) == 0 ? s.substr(2) : s;
+    std::size_t used = 0;
+    double t = -1;
+    try {
+      t = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != v.size() || !(t >= 0))
+      throw vservo::cfg::ConfigError("--snapshot " + s + ": expected t=TIME with TIME >= 0 (s)");
+    ts.push_back(t);
+  }
+  return ts;
+}
+
 int cmd_run(const std::string& file, const std::vector<std::string>& sets,
-            std::optional<std::string> out, bool quiet) {
+            std::optional<std::string> out, bool quiet, const ViewArgs& view) {
   const vservo::Scenario sc = vservo::load_scenario(file, sets);
   std::string csv = out ? *out : sc.output.file;
   if (csv.empty()) csv = "runs/" + sc.model.name + ".csv";
+  const std::vector<double> snaps = snapshot_times(view.snapshots);
+  if (!view.video.empty() && !(view.fps > 0))
+    throw vservo::cfg::ConfigError("--video-fps: expected a number > 0");
 
+  std::unique_ptr<vservo::RunViewer> viewer;
+  if (!view.video.empty() || !snaps.empty()) {
+    std::filesystem::path stem(csv);
+    stem.replace_extension("");
+    viewer = std::make_unique<vservo::RunViewer>(sc, view.video, view.fps, snaps, stem.string());
+  }
   vservo::CsvWriter writer(csv);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -91,11 +125,19 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
       vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) {
         if (g_interrupted) throw Interrupted{};
         writer.row(s);
+        if (viewer) viewer->observe(s);
       });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writer.commit();
+  if (viewer) viewer->finish();
   vservo::write_sidecar(sidecar_path(csv), vservo::sidecar_json(sc, r, csv, writer.rows()));
-  if (!quiet) print_summary(sc, r, wall, csv, writer.rows());
+  if (!quiet) {
+    print_summary(sc, r, wall, csv, writer.rows());
+    if (viewer && !view.video.empty())
+      std::printf("  wrote %s (%ld frames at %g fps)\n", view.video.c_str(), viewer->frames(), view.fps);
+    if (viewer)
+      for (const auto& s : viewer->stills()) std::printf("  wrote %s\n", s.c_str());
+  }
   if (r.diverged) {
     std::fprintf(stderr, "vservo-sim: %s: %s; %s keeps the %ld rows before it\n", file.c_str(),
                  r.message.c_str(), csv.c_str(), writer.rows());
@@ -217,6 +259,11 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
       ->allow_extra_args(false);
   run->add_flag("-q,--quiet", quiet, "Print nothing but errors");
+  ViewArgs view;
+  run->add_option("--video", view.video, "Also write the overhead view as a video (.mp4 or .avi)");
+  run->add_option("--video-fps", view.fps, "Video frames per simulated second (default 25)");
+  run->add_option("--snapshot", view.snapshots, "Also write a PNG of the view at t=TIME (repeatable)")
+      ->allow_extra_args(false);
 
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
   validate->add_option("scenario", file, "Scenario YAML file")->required();
@@ -256,7 +303,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (*run) return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet);
+    if (*run)
+      return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet, view);
     if (*columns) return cmd_columns();
     if (*sweep) return cmd_sweep(sw);
     if (*merge) return cmd_merge(merge_dirs, merge_out);

@@ -276,7 +276,7 @@ Robot read_robot(Reader r) {
 }
 
 CameraTiming read_timing(Reader& c, CameraTiming t) {
-  t.frame_rate = c.number("frame_rate", t.frame_rate, kNonNegative);
+  t.frame_rate = c.number("frame_rate", t.frame_rate, kPositive);  // absent: every step
   t.latency = static_cast<int>(c.integer("latency", t.latency, 0));
   if (t.latency > CameraTiming::kMaxLatency)
     cfg::fail(*c.node("latency"), c.sub("latency"),

@@ -85,6 +85,20 @@ cmp -s "$work/full/summary.csv" "$work/killed/summary.csv" && ok || bad "resumed
 err=$("$sim" sweep "${sweep[@]}" --grid controller.kp.1=1,abc --out "$work/badsweep" 2>&1); rc=$?
 [ $rc -eq 2 ] && [[ $err == *"expected a number"* ]] && [ ! -e "$work/badsweep" ] && ok || bad "bad sweep: rc $rc '$err'"
 
+# A video is an observer: the CSV is the same bytes with and without it; ffprobe reads it.
+mkdir -p "$work/vid"
+"$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.5 --out "$work/vid/plain.csv" -q
+"$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.5 --out "$work/vid/with.csv" -q \
+  --video "$work/vid/traj3.mp4" --snapshot t=0.25
+cmp -s <(tail -n +2 "$work/vid/plain.csv") <(tail -n +2 "$work/vid/with.csv") && ok || bad "video changed the run"
+[ -f "$work/vid/with_t0.25.png" ] && ok || bad "snapshot missing"
+if command -v ffprobe >/dev/null; then
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/vid/traj3.mp4")
+  [ "$n" = "13" ] && ok || bad "ffprobe reads $n frames, want 13 (0.5 s at 25 fps)"
+fi
+err=$("$sim" run "$src/scenarios/traj3.yaml" --snapshot t=soon --out "$work/vid/bad.csv" 2>&1); rc=$?
+[ $rc -eq 2 ] && [ ! -e "$work/vid/bad.csv" ] && ok || bad "bad snapshot: rc $rc '$err'"
+
 "$sim" validate "$src/scenarios/traj2.yaml" >/dev/null && ok || bad "validate"
 
 echo "$passes passed, $fails failed"

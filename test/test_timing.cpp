@@ -61,5 +61,18 @@ TEST_CASE("a latency beyond the frame ring is a one-line error", "[timing]") {
   CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    latency: 9\n", "f.yaml"),
                     "f.yaml:3: cameras.side.latency: expected at most 8 frames, got 9");
   CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    frame_rate: -30\n", "f.yaml"),
-                    "f.yaml:3: cameras.side.frame_rate: expected a number >= 0, got -30");
+                    "f.yaml:3: cameras.side.frame_rate: expected a number > 0, got -30");
+  CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  overhead:\n    frame_rate: 0\n", "f.yaml"),
+                    "f.yaml:3: cameras.overhead.frame_rate: expected a number > 0, got 0");
+  CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    latency: -1\n", "f.yaml"),
+                    "f.yaml:3: cameras.side.latency: expected a number >= 0, got -1");
+  CHECK_THROWS_WITH(
+      vservo::scenario_from_text("cameras:\n  measurement: rendered\n  render:\n    overhead_size: [0, 2048]\n", "f.yaml"),
+      "f.yaml:4: cameras.render.overhead_size[0]: expected a number > 0, got 0");
+  CHECK_THROWS_WITH(
+      vservo::scenario_from_text("cameras:\n  render:\n    distortion: [1.5, 0]\n", "f.yaml"),
+      "f.yaml:3: cameras.render.distortion[0]: expected a number in [-1, 1], got 1.5");
+  CHECK_THROWS_WITH(
+      vservo::scenario_from_text("cameras:\n  measurement: rendered\n  overhead:\n    center: [512, 512]\n", "f.yaml"),
+      Catch::StartsWith("f.yaml:2: cameras.render: ") && Catch::Contains("reach"));
 }

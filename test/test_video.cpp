@@ -1,0 +1,75 @@
+// Watching a run, and runs measured from rendered images.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "io/scenario.hpp"
+#include "io/video.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+vservo::Scenario shipped(const std::string& name, const std::vector<std::string>& sets = {}) {
+  return vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + name, sets);
+}
+
+}  // namespace
+
+TEST_CASE("the video of a run reads back frame by frame and shows the arm moving", "[video]") {
+  const auto dir = std::filesystem::temp_directory_path() / ("vservo-video-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "traj3.mp4").string();
+  const vservo::Scenario sc = shipped("traj3.yaml", {"simulation.duration=1"});
+  long frames = 0;
+  {
+    vservo::RunViewer viewer(sc, file, 25.0, {0.5}, (dir / "traj3").string());
+    vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) { viewer.observe(s); });
+    viewer.finish();
+    frames = viewer.frames();
+    REQUIRE(viewer.stills().size() == 1);
+    CHECK(std::filesystem::exists(viewer.stills()[0]));
+  }
+  CHECK(frames == 25);  // 1 s at 25 frames per simulated second
+  cv::VideoCapture cap(file);
+  REQUIRE(cap.isOpened());
+  std::vector<cv::Mat> read;
+  for (cv::Mat f; cap.read(f);) read.push_back(f.clone());
+  REQUIRE(static_cast<long>(read.size()) == frames);
+  CHECK(read[0].cols == 800);
+  CHECK(read[0].rows == 800);
+  // The arm turns about 1.3 rad in the second: the first and last frames differ in many pixels.
+  cv::Mat diff, grey;
+  cv::absdiff(read.front(), read.back(), diff);
+  cv::extractChannel(diff, grey, 0);
+  CHECK(cv::countNonZero(grey > 40) > 500);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("TRAJ3 measured from rendered 1 kHz images tracks within 1.5 x the analytic run",
+          "[video][rendered]") {
+  const vservo::Model rendered = shipped("traj3_rendered.yaml").model;
+  REQUIRE(rendered.pixels != nullptr);
+  const vservo::Model analytic =
+      shipped("traj3_rendered.yaml", {"cameras.measurement=analytic"}).model;
+  const vservo::RunResult r = vservo::run(rendered, 1000000, nullptr);
+  const vservo::RunResult a = vservo::run(analytic, 1000000, nullptr);
+  REQUIRE_FALSE(r.diverged);
+  for (int i = 0; i < 3; ++i) {
+    INFO("joint " << i + 1);
+    CHECK(r.metrics.max_abs_e_true_after[i] <= 1.5 * a.metrics.max_abs_e_true_after[i]);
+  }
+}
+
+TEST_CASE("30 Hz cameras one frame late are held by the reduced gains", "[video]") {
+  const vservo::Model m = shipped("traj3_camera30hz.yaml").model;
+  const vservo::RunResult r = vservo::run(m, 1000000, nullptr);
+  CHECK_FALSE(r.diverged);
+  // and not by the thesis' gains
+  const vservo::Model thesis =
+      shipped("traj3_camera30hz.yaml", {"controller.kp=[4000, 3000, 20000]",
+                                        "controller.kd=[100, 100, 200]"}).model;
+  CHECK(vservo::run(thesis, 1000000, nullptr).diverged);
+}

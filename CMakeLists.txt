@@ -40,9 +40,9 @@ add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_link_libraries(vservo_io PUBLIC vservo::sim vservo::vision nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE yaml-cpp vservo_warnings opencv_imgcodecs opencv_videoio)
+                      PRIVATE yaml-cpp vservo_warnings)
 
 add_executable(vservo-sim app/main.cpp)
 target_link_libraries(vservo-sim PRIVATE vservo::io CLI11::CLI11 vservo_warnings)

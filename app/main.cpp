@@ -120,6 +120,7 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
   vservo::CsvWriter writer(csv);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg is a write error, not a kill
   const auto t0 = std::chrono::steady_clock::now();
   const vservo::RunResult r =
       vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) {

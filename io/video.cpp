@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 
 #include "io/scenario.hpp"
@@ -30,13 +28,39 @@ std::filesystem::path temp_beside(const std::filesystem::path& p) {
   return t;
 }
 
+// ffmpeg encodes what we pipe to it: raw 8-bit BGR frames of kViewSize x kViewSize.
+// (OpenCV's own writers would link some 240 libraries into every run of the program.)
+std::FILE* open_encoder(const std::filesystem::path& out, double fps, bool single) {
+  char head[160];
+  std::snprintf(head, sizeof head,
+                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt bgr24 -s %dx%d -r %g -i - %s '",
+                kViewSize, kViewSize, fps,
+                single ? "-frames:v 1" : "-c:v mpeg4 -q:v 3 -pix_fmt yuv420p");
+  std::string cmd = head;
+  cmd += out.string();
+  cmd += '\'';
+  std::FILE* f = ::popen(cmd.c_str(), "w");
+  if (!f) throw std::runtime_error(out.string() + ": cannot start ffmpeg");
+  return f;
+}
+
+void write_frame(std::FILE* f, const cv::Mat& bgr, const std::filesystem::path& out) {
+  const std::size_t n = bgr.total() * bgr.elemSize();
+  if (std::fwrite(bgr.data, 1, n, f) != n) throw std::runtime_error(out.string() + ": ffmpeg stopped");
+}
+
+void close_encoder(std::FILE* f, const std::filesystem::path& out) {
+  if (::pclose(f) != 0)
+    throw std::runtime_error(out.string() + ": ffmpeg failed (is it installed? scripts/setup.sh installs it)");
+}
+
 }  // namespace
 
 struct RunViewer::Impl {
   const Scenario& sc;
   vision::RenderConfig cfg;
   std::filesystem::path video, video_tmp;
-  cv::VideoWriter writer;
+  std::FILE* encoder = nullptr;
   double period = 0, next = 0;
   std::vector<double> snaps;
   std::size_t next_snap = 0;
@@ -85,16 +109,15 @@ RunViewer::RunViewer(const Scenario& sc, const std::string& video, double video_
   impl_->video_tmp = temp_beside(impl_->video);
   if (impl_->video.has_parent_path()) std::filesystem::create_directories(impl_->video.parent_path());
   const std::string ext = impl_->video.extension().string();
-  const int fourcc = ext == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
-                                   : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-  if (!impl_->writer.open(impl_->video_tmp.string(), fourcc, video_fps, {kViewSize, kViewSize}))
-    throw std::runtime_error(video + ": cannot open a video writer (use .mp4 or .avi)");
+  if (ext != ".mp4" && ext != ".avi" && ext != ".mkv")
+    throw std::runtime_error(video + ": use a .mp4, .avi or .mkv file name");
+  impl_->encoder = open_encoder(impl_->video_tmp, video_fps, false);
   impl_->period = 1.0 / video_fps;
 }
 
 RunViewer::~RunViewer() {
-  if (impl_ && impl_->writer.isOpened()) {
-    impl_->writer.release();
+  if (impl_ && impl_->encoder) {
+    ::pclose(impl_->encoder);
     std::error_code ec;
     std::filesystem::remove(impl_->video_tmp, ec);
   }
@@ -103,8 +126,8 @@ RunViewer::~RunViewer() {
 void RunViewer::observe(const State& s) {
   Impl& im = *impl_;
   const double slack = 1e-9;
-  if (im.writer.isOpened() && s.t + slack >= im.next) {
-    im.writer.write(im.view(s));
+  if (im.encoder && s.t + slack >= im.next) {
+    write_frame(im.encoder, im.view(s), im.video);
     ++frames_;
     im.next += im.period;
   }
@@ -113,7 +136,9 @@ void RunViewer::observe(const State& s) {
     std::snprintf(name, sizeof name, "_t%g.png", im.snaps[im.next_snap]);
     const std::filesystem::path out = im.stem + name;
     const std::filesystem::path tmp = temp_beside(out);
-    if (!cv::imwrite(tmp.string(), im.view(s))) throw std::runtime_error(out.string() + ": cannot write");
+    std::FILE* f = open_encoder(tmp, 1.0, true);
+    write_frame(f, im.view(s), out);
+    close_encoder(f, out);
     std::filesystem::rename(tmp, out);
     stills_.push_back(out.string());
     ++im.next_snap;
@@ -121,8 +146,10 @@ void RunViewer::observe(const State& s) {
 }
 
 void RunViewer::finish() {
-  if (!impl_->writer.isOpened()) return;
-  impl_->writer.release();
+  if (!impl_->encoder) return;
+  std::FILE* f = impl_->encoder;
+  impl_->encoder = nullptr;
+  close_encoder(f, impl_->video);
   std::filesystem::rename(impl_->video_tmp, impl_->video);
 }
 

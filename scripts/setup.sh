@@ -6,8 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev
           nlohmann-json3-dev libbenchmark-dev python3-matplotlib parallel
-          libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-          ffmpeg)
+          libopencv-core-dev libopencv-imgproc-dev ffmpeg)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

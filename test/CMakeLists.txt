@@ -22,7 +22,3 @@ target_compile_definitions(vservo-tests PRIVATE VSERVO_SOURCE_DIR="${PROJECT_SOU
 # The binary itself, end to end.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vservo-sim>
          ${PROJECT_SOURCE_DIR})
-
-# Video read-back in the tests.
-find_package(OpenCV REQUIRED COMPONENTS core videoio)
-target_link_libraries(vservo-tests PRIVATE opencv_core opencv_videoio)

@@ -2,9 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
-#include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+#include <vector>
 
 #include "io/scenario.hpp"
 #include "io/video.hpp"
@@ -14,6 +14,18 @@ namespace {
 
 vservo::Scenario shipped(const std::string& name, const std::vector<std::string>& sets = {}) {
   return vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + name, sets);
+}
+
+// The frames of a video, decoded by ffmpeg into 8-bit grey images of w x h.
+std::vector<std::vector<unsigned char>> decode(const std::string& file, int w, int h) {
+  const std::string cmd = "ffmpeg -loglevel error -i '" + file + "' -f rawvideo -pix_fmt gray -";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  std::vector<std::vector<unsigned char>> frames;
+  if (!p) return frames;
+  std::vector<unsigned char> f(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  while (std::fread(f.data(), 1, f.size(), p) == f.size()) frames.push_back(f);
+  ::pclose(p);
+  return frames;
 }
 
 }  // namespace
@@ -33,18 +45,13 @@ TEST_CASE("the video of a run reads back frame by frame and shows the arm moving
     CHECK(std::filesystem::exists(viewer.stills()[0]));
   }
   CHECK(frames == 25);  // 1 s at 25 frames per simulated second
-  cv::VideoCapture cap(file);
-  REQUIRE(cap.isOpened());
-  std::vector<cv::Mat> read;
-  for (cv::Mat f; cap.read(f);) read.push_back(f.clone());
+  const auto read = decode(file, 800, 800);  // the view is 800 x 800 px
   REQUIRE(static_cast<long>(read.size()) == frames);
-  CHECK(read[0].cols == 800);
-  CHECK(read[0].rows == 800);
   // The arm turns about 1.3 rad in the second: the first and last frames differ in many pixels.
-  cv::Mat diff, grey;
-  cv::absdiff(read.front(), read.back(), diff);
-  cv::extractChannel(diff, grey, 0);
-  CHECK(cv::countNonZero(grey > 40) > 500);
+  long changed = 0;
+  for (std::size_t i = 0; i < read.front().size(); ++i)
+    changed += std::abs(int(read.front()[i]) - int(read.back()[i])) > 40;
+  CHECK(changed > 500);
   std::filesystem::remove_all(dir);
 }
 

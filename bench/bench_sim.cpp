@@ -1,9 +1,9 @@
 // vservo-bench: speed of the simulation loop (not part of the test run).
 //   BM_Step: ns per full step (reference, measure, control, dynamics, integrate), no logging
 //   BM_Traj3RunWithCsv: wall time of the whole traj3 scenario run with its CSV written
-//   BM_MeasureRendered: one camera frame from pixels (windowed render + extraction, both cameras)
 //   BM_RenderOverhead: one full 2048 x 2048 overhead image (video, snapshots)
-//   BM_Traj3Rendered: the whole traj3_rendered scenario (1 kHz rendered cameras)
+//   BM_Traj3Rendered: the whole traj3_rendered scenario (1 kHz rendered cameras: 8000 frames of
+//     windowed rendering and extraction; minus BM_Traj3RunNoLog, / 8000 = cost per frame)
 // Run from the repository root: build/vservo-bench [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
@@ -55,17 +55,6 @@ void BM_Traj3RunWithCsv(benchmark::State& st) {
   std::filesystem::remove(out);
 }
 BENCHMARK(BM_Traj3RunWithCsv)->Unit(benchmark::kMillisecond);
-
-void BM_MeasureRendered(benchmark::State& st) {
-  const vservo::Model m = vservo::load_scenario("scenarios/traj3_rendered.yaml").model;
-  const vservo::JointOrigins o = vservo::forward_kinematics(m.robot, vservo::Vec3(0.3, 0.7, 0.1));
-  vservo::ImagePoints last = m.pixels->measure(o, nullptr, 1);
-  for (auto _ : st) {
-    last = m.pixels->measure(o, &last, 1);
-    benchmark::DoNotOptimize(last.I1);
-  }
-}
-BENCHMARK(BM_MeasureRendered)->Unit(benchmark::kMicrosecond);
 
 void BM_RenderOverhead(benchmark::State& st) {
   const vservo::Model m = vservo::load_scenario("scenarios/traj3_rendered.yaml").model;

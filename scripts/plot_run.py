@@ -3,6 +3,7 @@
 
 Usage:
     scripts/plot_run.py RUN.csv [-o OUT.png] [--time T0:T1] [--no-dynamics] [--image-errors]
+                        [--mark T:LABEL ...]
     scripts/plot_run.py A.csv B.csv [C.csv ...] [-o OUT.png] [--labels "dt 0.1 ms" "dt 0.08 ms"]
 
 One run: OUT.png gets figure 1 (as thesis Fig 5.2-1), a 2x3 grid:
@@ -36,6 +37,9 @@ Options:
     --robust-y          limit the dynamics panels' y range to the 0.1-99.9 % quantiles
                         (start-up spikes are then clipped; the panel says by how much)
     --image-errors      also draw the O1/O2 image coordinate errors (OUT_image_errors.png)
+    --mark T:LABEL      a vertical line at t = T s on every time panel, named LABEL in the
+                        legend (repeatable; e.g. --mark '1.5:joint 2 sensor fails'
+                        --mark '1.5061:switch to camera'); LABEL may be left out ("2.5")
     --dpi N             resolution of raster outputs (default 110)
     --full-resolution   draw every row; by default a time series longer than 2 x 1000
                         points is reduced to the minimum and maximum of each of 1000 time
@@ -44,7 +48,8 @@ Options:
                         4000 points after dropping repeated pixels
 
 The drawing functions can be used from other scripts (scripts/thesis_report.py does):
-Run(path, columns=None), draw_fig1, draw_fig2, draw_image_errors, save_all, envelope; the
+Run(path, columns=None), draw_fig1, draw_fig2, draw_image_errors (each with marks=[(T,
+LABEL), ...]), save_all, envelope; the
 module globals DPI, BUCKETS and PATH_POINTS set the resolution and the decimation, and
 LAYOUT = None swaps the constrained layout for fixed margins (faster, for batches).
 
@@ -383,7 +388,59 @@ def panel_title(ax, text):
     ax.set_title(text, fontsize=10, loc="left")
 
 
-def draw_fig1(runs, title, vector):
+# Vertical time marks (--mark): one style a mark, in order; drawn above the data.
+MARK_STYLES = (dict(color="C3", ls="--"), dict(color="C2", ls="-."), dict(color="C4", ls=":"),
+               dict(color="C1", ls="--"), dict(color="C5", ls="-."), dict(color="C6", ls=":"))
+
+
+def mark_style(k):
+    return MARK_STYLES[k % len(MARK_STYLES)]
+
+
+def visible_marks(runs, marks):
+    """The marks inside the time span of the runs (an axvline outside would stretch the
+    axis), each with its style index."""
+    if not marks:
+        return []
+    lo = min(float(np.nanmin(r["t"])) for r in runs)
+    hi = max(float(np.nanmax(r["t"])) for r in runs)
+    return [(k, t, label) for k, (t, label) in enumerate(marks) if lo <= t <= hi]
+
+
+def draw_marks(ax, marks):
+    for k, t, _ in marks:
+        ax.axvline(t, lw=1.0, alpha=0.9, zorder=6, **mark_style(k))
+
+
+def mark_handles(marks):
+    return [Line2D([], [], lw=1.0, label=f"{label}, {t:g} s", **mark_style(k))
+            for k, t, label in marks]
+
+
+def mark_legend(ax, marks):
+    """The marks' legend, in its own panel (the last time panel of a figure)."""
+    if marks:
+        ax.legend(handles=mark_handles(marks), fontsize=7, loc="best")
+
+
+def flat_limits(ax, series):
+    """A constant series (a joint at rest, the prismatic joint in a zoom) would be drawn
+    at the scale of its rounding noise with an offset label: give it a readable span."""
+    finite = [s[np.isfinite(s)] for s in series]
+    finite = [s for s in finite if s.size]
+    if not finite:
+        return
+    lo = min(float(s.min()) for s in finite)
+    hi = max(float(s.max()) for s in finite)
+    scale = max(abs(lo), abs(hi))
+    if hi - lo < 1e-9 * max(scale, 1.0):
+        pad = max(0.05 * scale, 1e-6)
+        ax.set_ylim(lo - pad, hi + pad)
+
+
+def draw_fig1(runs, title, vector, marks=None):
+    """marks: [(t, label), ...] drawn as vertical lines on the time panels (d)-(f)."""
+    marks = visible_marks(runs, marks)
     fig = new_figure(FIG1_SIZE, "fig1")
     gs = fig.add_gridspec(2, 3)
     ax_a = fig.add_subplot(gs[0, 0], projection="3d")
@@ -449,6 +506,7 @@ def draw_fig1(runs, title, vector):
                 ax.plot(*envelope(r["t"], r[f"e_true{j}"] * scale), color=true_colour(k, many),
                         lw=0.7, zorder=4, **line_kw(r.n, vector))
         ax.axhline(0.0, color="0.5", lw=0.5, zorder=1)
+        draw_marks(ax, marks)
         ax.set_xlabel("t (s)")
         ax.set_ylabel(f"e{j} ({yunit})")
         ax.grid(True, lw=0.3, alpha=0.6)
@@ -459,6 +517,7 @@ def draw_fig1(runs, title, vector):
         style.append(Line2D([], [], color=true_colour(0, many) if not many else "0.65",
                             lw=0.7, label="e_true = q_des - q (true error)"))
     ax_e[0].legend(handles=(run_handles(runs) if many else []) + style, fontsize=7, loc="best")
+    mark_legend(ax_e[2], marks)
     fig.suptitle(title + ": trajectories and joint displacement errors", fontsize=12)
     return fig
 
@@ -483,7 +542,9 @@ def robust_limits(ax, series):
             ha="right", va="bottom", fontsize=7, color="0.3")
 
 
-def draw_fig2(runs, title, vector, robust):
+def draw_fig2(runs, title, vector, robust, marks=None):
+    """marks: [(t, label), ...] drawn as vertical lines on every panel."""
+    marks = visible_marks(runs, marks)
     fig = new_figure(FIG2_SIZE, "fig2")
     axes = fig.subplots(3, 3, sharex=True)
     many = len(runs) > 1
@@ -530,6 +591,9 @@ def draw_fig2(runs, title, vector, robust):
             panel_title(ax, f"({letters[row * 3 + j - 1]}) joint {j} {word_j}")
             if robust:
                 robust_limits(ax, shown)
+            else:
+                flat_limits(ax, shown + ([first[f"{desired}{j}"]] if desired and first.has(f"{desired}{j}") else []))
+            draw_marks(ax, marks)
             if row == 2:
                 ax.set_xlabel("t (s)")
     style = []
@@ -544,6 +608,7 @@ def draw_fig2(runs, title, vector, robust):
     runs_or_actual = (run_handles(runs) if many
                       else [Line2D([], [], color="C0", lw=0.9, label="actual")])
     axes[0, 0].legend(handles=runs_or_actual + style, fontsize=7, loc="best")
+    mark_legend(axes[2, 2], marks)
     if any_dist or any_sat:
         axes[2, 0].legend(handles=[h for h in style if not h.get_label().startswith("desired")],
                           fontsize=7, loc="best")
@@ -554,9 +619,11 @@ def draw_fig2(runs, title, vector, robust):
 IMAGE_ERRORS_SIZE = (12.0, 6.0)
 
 
-def draw_image_errors(runs, title, vector):
+def draw_image_errors(runs, title, vector, marks=None):
     """Thesis Figs 5.8-2/5.9-2: the coordinate errors of O1 and O2 in the overhead image,
-    actual minus desired, in px, a 2x2 grid (I1, J1 / I2, J2). Several runs overlaid."""
+    actual minus desired, in px, a 2x2 grid (I1, J1 / I2, J2). Several runs overlaid.
+    marks: [(t, label), ...] drawn as vertical lines on every panel."""
+    marks = visible_marks(runs, marks)
     fig = new_figure(IMAGE_ERRORS_SIZE, "image_errors")
     axes = fig.subplots(2, 2, sharex=True)
     many = len(runs) > 1
@@ -570,6 +637,7 @@ def draw_image_errors(runs, title, vector):
                     **line_kw(r.n, vector))
         ax.axhline(0.0, color="0.5", lw=0.5, zorder=1)
         ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+        draw_marks(ax, marks)
         ax.grid(True, lw=0.3, alpha=0.6)
         ax.set_ylabel(f"{c}{m} - {c}{m}_des (px)")
         panel_title(ax, what)
@@ -577,6 +645,7 @@ def draw_image_errors(runs, title, vector):
         ax.set_xlabel("t (s)")
     if many:
         axes[0, 0].legend(handles=run_handles(runs), fontsize=7, loc="best")
+    mark_legend(axes[1, 1], marks)
     fig.suptitle(title + ": image coordinate errors of O1 and O2 (actual - desired)",
                  fontsize=12)
     return fig
@@ -683,11 +752,27 @@ def build_parser():
     p.add_argument("--image-errors", action="store_true",
                    help="also draw the O1/O2 image coordinate errors (I - I_des, J - J_des, "
                         "px) to OUT_image_errors.png (thesis Figs 5.8-2, 5.9-2)")
+    p.add_argument("--mark", type=parse_mark, action="append", metavar="T:LABEL",
+                   help="vertical line at t = T s on every time panel, LABEL in the legend "
+                        "(repeatable), e.g. --mark '1.5:joint 2 sensor fails'")
     p.add_argument("--dpi", type=dpi_value, metavar="N",
                    help=f"resolution of raster outputs (default {DPI})")
     p.add_argument("--full-resolution", action="store_true",
                    help="draw every row (no min/max decimation of long runs)")
     return p
+
+
+def parse_mark(text):
+    """T or T:LABEL -> (T, LABEL)."""
+    t, _, label = text.partition(":")
+    try:
+        value = float(t)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}': expected T:LABEL with T a time in s, "
+                                         "e.g. '1.5:sensor fails'")
+    if not np.isfinite(value):
+        raise argparse.ArgumentTypeError(f"'{text}': the time must be finite")
+    return value, label.strip() or f"t = {value:g} s"
 
 
 def dpi_value(text):
@@ -738,11 +823,12 @@ def main(argv=None):
             title += f", t in [{fmt_t(t0)}, {'inf' if t1 is None else f'{t1:g}'}] s"
         vector = fmt in ("pdf", "svg", "svgz", "eps", "ps")
 
-        figs = [(draw_fig1(runs, title, vector), paths[0])]
+        marks = args.mark or []
+        figs = [(draw_fig1(runs, title, vector, marks), paths[0])]
         if not args.no_dynamics:
-            figs.append((draw_fig2(runs, title, vector, args.robust_y), paths[1]))
+            figs.append((draw_fig2(runs, title, vector, args.robust_y, marks), paths[1]))
         if args.image_errors:
-            figs.append((draw_image_errors(runs, title, vector), paths[-1]))
+            figs.append((draw_image_errors(runs, title, vector, marks), paths[-1]))
         save_all(figs, fmt)
     except InputError as exc:
         return fail(str(exc), 2)

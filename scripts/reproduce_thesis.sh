@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Reproduce the Chapter 5 figures of W. Tang's thesis and measure them.
+# Reproduce the Chapter 5 and 6 figures of W. Tang's thesis and measure them.
 #
 #   scripts/reproduce_thesis.sh [BUILD_DIR]      (default BUILD_DIR: build)
 #
-# Runs every scenarios/fig*.yaml, then the variants of the ambiguity study (model-notes
+# Runs every scenarios/fig*.yaml, the Chapter 6 measuring runs, the false-alarm sweep (into
+# runs/thesis/false_alarms/), then the variants of the ambiguity study (model-notes
 # section 8) through --set, into runs/thesis/ (scratch: emptied first), then one
 # /usr/bin/python3 scripts/thesis_report.py process that draws the figures into
 # docs/figures/ and rewrites the generated sections of docs/reproduction.md.
@@ -35,6 +36,7 @@ compgen -G "scenarios/fig*.yaml" >/dev/null || die "no scenarios/fig*.yaml in $r
 mkdir -p "$out" docs/figures
 find "$out" -maxdepth 1 -type f \( -name '*.csv' -o -name '*.json' -o -name '*.err' \
   -o -name 'manifest.tsv' \) -delete
+rm -rf "$out/false_alarms"
 manifest="$out/manifest.tsv"
 : >"$manifest"
 
@@ -63,6 +65,32 @@ for f in scenarios/fig*.yaml; do
     *) run "$s" "$s" ;;
   esac
 done
+
+# --- Chapter 6 (docs/reproduction.md, "Chapter 6: fault tolerance") ----------------------
+# every-step numbers after the failure, from the sidecar with metrics.transient moved to the
+# end of the switch transient (Fig 6.3, 0.1 s after the failure) or to the failure (Fig 6.4);
+# their CSV is one row
+once=output.log_every=1000000
+for s in fig6_3_2 fig6_3_2_detected; do run "${s}__after" "$s" metrics.transient=1.6 "$once"; done
+for s in fig6_4_1 fig6_4_2 fig6_4_2_detected; do
+  run "${s}__after" "$s" metrics.transient=2.5 "$once"
+done
+# references: Fig 6.3 without the failure; Fig 6.4-1's immediate stop with the camera
+run fig6_3_2__nofault fig6_3_2 'faults=[]' recovery.policy=none
+run fig6_4_1__camera fig6_4_1 recovery.stop_uses_camera=true
+# the detected failures around the failure time, every step logged (zoomed figures), with
+# the announced switch beside them
+run fig6_3_2_detected__zoom fig6_3_2_detected "$full" simulation.duration=1.6
+run fig6_3_2__zoom fig6_3_2 "$full" simulation.duration=1.6
+run fig6_4_2_detected__zoom fig6_4_2_detected "$full" simulation.duration=2.6
+run fig6_4_2__zoom fig6_4_2 "$full" simulation.duration=2.6
+# false alarms of the fault detector: 50 noisy runs without a fault (summary only)
+if ! "$sim" sweep scenarios/fig6_3_2_detected.yaml --set 'faults=[]' \
+    --set errors.image_noise.enabled=true --seeds 50 --out "$out/false_alarms" -q \
+    2>"$out/false_alarms.err"; then
+  die "false-alarm sweep failed (scenarios/fig6_3_2_detected.yaml): $(head -n 1 "$out/false_alarms.err")"
+fi
+rm -f "$out/false_alarms.err"
 
 # --- ambiguity study (docs/reproduction.md, "Ambiguity study") --------------------------
 # edot source, over every Chapter 5 figure: the two sources the scenario does not use (read
@@ -123,6 +151,15 @@ run fig5_7_1__nodist fig5_7_1 "$nodist"
 run fig5_7_1__kp11200_nodist fig5_7_1 controller.kp.0=11200 "$nodist"
 run fig5_7_2__nodist fig5_7_2 "$nodist"
 run fig5_7_2__kp1600_nodist fig5_7_2 controller.kp.0=1600 "$nodist"
+
+# Kd1 of Fig 6.3 (the scenarios take the bracket reading 10; the variant 100)
+run fig6_3_1__kd100 fig6_3_1 controller.kd.0=100
+run fig6_3_2__kd100 fig6_3_2 controller.kd.0=100
+
+# Chapter 6 with the differenced error rate (the study's argument for keeping `reference`);
+# every-step metrics after the switch transient / the failure, as the __after runs
+run fig6_3_2__difference fig6_3_2 controller.edot=difference metrics.transient=1.6
+run fig6_4_2__difference fig6_4_2 controller.edot=difference metrics.transient=2.5
 
 # the mass set of Fig 5.10 (the thesis compares it with Fig 5.5, a light-set figure)
 run fig5_10__light fig5_10 'robot.masses=[1,0.8,0.5]' 'robot.friction=[0.2,0.2,0.8]'

@@ -6,7 +6,8 @@ Usage (normally through scripts/reproduce_thesis.sh, which makes the runs first)
                                               [--doc docs/reproduction.md] [--no-plots]
 
 Reads runs/thesis/manifest.tsv (name, scenario, --set overrides: one line per run) and each
-run's CSV and JSON sidecar; draws the thesis' panels with plot_run.py's drawing functions
+run's CSV and JSON sidecar, and the false-alarm sweep in runs/thesis/false_alarms/ (its
+summary.csv and manifest.json); draws the thesis' panels with plot_run.py's drawing functions
 (imported, one process); replaces the text between `<!-- generated: KEY -->` and
 `<!-- end -->` in the document with the measured numbers, leaving everything else as it is.
 Every KEY the report makes must have its markers in the document and every marker must have
@@ -17,6 +18,9 @@ Exit codes: 0 done; 1 a run, a column or a marker is missing, or a file cannot b
 """
 
 import argparse
+import copy
+import csv
+import json
 import os
 import re
 import sys
@@ -44,6 +48,12 @@ EDOT_SOURCES = ("reference", "difference", "filtered")
 TOL_BOUND = 1.1  # a thesis bound "< x" is met by <= 1.1 x (its figures are read by eye)
 TOL_VALUE = 0.3  # a thesis value is met within +-30 % (+-30 % of the ends of a range)
 COMMON_PERIOD = 0.0008  # s: sampling on which toggle rates are compared (8 steps of 0.1 ms)
+FAULT_TRANSIENT = 0.1  # s: the switch transient; "after the switch" starts this long after the failure
+ACCEPT_E2 = 0.01  # rad: the project's acceptance for joint 2's true error after the switch transient
+ACCEPT_LATENCY = 0.05  # s: the project's acceptance for the detection latency
+REST_SPEED = 0.001  # rad/s, m/s: a joint at rest (the thesis' stop speed of the partial recovery)
+ZOOM_BEFORE = 0.02  # s shown before the failure in the zoomed figures of the detected failures
+FALSE_ALARMS = "false_alarms"  # sweep folder under --runs
 
 BASE_COLS = (["t"] + [f"{k}{j}" for k in ("e", "e_true", "tau", "qdd", "qd", "sat")
                       for j in (1, 2, 3)]
@@ -135,7 +145,7 @@ class Store:
         scenario, sets = self.entries[name]
         if columns is None:
             full = "output.log_every=1" in sets.split()
-            main = "__" not in name
+            main = "__" not in name or name.endswith("__zoom")  # __zoom runs are drawn
             columns = PLOT_COLS if main else (SPIKE_COLS if full else BASE_COLS)
         r = Loaded(name, scenario, sets, os.path.join(self.folder, name + ".csv"), columns)
         self.cache[name] = r
@@ -204,6 +214,122 @@ def toggles_per_s(r, j, mask):
 def events(mask):
     m = mask.astype(np.int8)
     return int(np.count_nonzero(np.diff(m) == 1) + m[0])
+
+
+def first_above(r, col, threshold, t0):
+    """First logged time >= t0 with |col| > threshold (None: never)."""
+    idx = np.flatnonzero((r.t >= t0) & (np.abs(r[col]) > threshold))
+    return float(r.t[idx[0]]) if idx.size else None
+
+
+def first_below_after(r, col, threshold, t0):
+    """First logged time >= t0 with |col| < threshold (None: never)."""
+    idx = np.flatnonzero((r.t >= t0) & (np.abs(r[col]) < threshold))
+    return float(r.t[idx[0]]) if idx.size else None
+
+
+def first_rest(r, t0):
+    """First logged time >= t0 at which every joint is below REST_SPEED (None: never)."""
+    idx = np.flatnonzero(~moving(r) & (r.t >= t0))
+    return float(r.t[idx[0]]) if idx.size else None
+
+
+def moving(r, joints=(1, 2, 3)):
+    m = np.zeros(r.t.shape, dtype=bool)
+    for j in joints:
+        m |= np.abs(r[f"qd{j}"]) >= REST_SPEED
+    return m
+
+
+def rest_time(r, t0, joints=(1, 2, 3)):
+    """First logged time from which every joint of `joints` stays below REST_SPEED, from t0
+    on (t0 if already at rest; None: still moving at the end of the run)."""
+    idx = np.flatnonzero(moving(r, joints) & (r.t >= t0))
+    if idx.size == 0:
+        return t0
+    if idx[-1] == len(r.t) - 1:
+        return None
+    return float(r.t[idx[-1] + 1])
+
+
+def restarts(r, t0):
+    """Motion after the first standstill of every joint after t0: (number of bursts of
+    |qd| >= REST_SPEED, largest |qd1|, |qd2| in them)."""
+    mv = moving(r) & (r.t >= t0)
+    still = np.flatnonzero(~mv & (r.t >= t0))
+    if still.size == 0:
+        return 0, 0.0, 0.0
+    later = mv & (np.arange(len(r.t)) > still[0])
+    if not later.any():
+        return 0, 0.0, 0.0
+    return events(later), max_abs(r, "qd1", later), max_abs(r, "qd2", later)
+
+
+def speed_before(r, t0, j):
+    """|qd_j| at the last logged sample before t0."""
+    k = max(0, int(np.searchsorted(r.t, t0)) - 1)
+    return abs(float(r[f"qd{j}"][k]))
+
+
+def fault_list(r):
+    return r.params.get("faults") or []
+
+
+def fault_time(r):
+    fl = fault_list(r)
+    if not fl:
+        raise ReportError(f"{r.name}: no fault in the sidecar's parameters")
+    return min(float(f["time"]) for f in fl)
+
+
+def fault_joint(r):
+    return int(min(fault_list(r), key=lambda f: float(f["time"]))["joint"])
+
+
+def switch_time(r):
+    v = r.metrics.get("recovery_started_at")
+    return None if v is None else float(v)
+
+
+def detected_at(r, j):
+    v = (r.metrics.get("fault_detected_at") or [None] * 3)[j - 1]
+    return None if v is None else float(v)
+
+
+def after_metric(r, key, j):
+    """Every-step metric of a KEY__after run (metrics.transient moved to the failure)."""
+    return r.metric(key, j)
+
+
+def fault_marks(r, suffix=""):
+    """[(t, label)] of the faults and of the start of the recovery in a run's sidecar."""
+    marks = [(float(f["time"]), f"joint {f['joint']} sensor fails ({f['mode']})")
+             for f in fault_list(r)]
+    ts = switch_time(r)
+    if ts is not None:
+        rc = r.params["recovery"]
+        what = {"stop": "stop command", "full": "switch to camera",
+                "partial": "switch + harmonic stop"}.get(rc["policy"], rc["policy"])
+        if rc["policy"] == "stop" and rc.get("stop_uses_camera"):
+            what += " + switch to camera"
+        if rc.get("trigger") == "detection":
+            what = "detected: " + what
+        marks.append((ts, what + suffix))
+    return marks
+
+
+def marks_for(runs, labels):
+    """The first run's faults, and the recovery start of every run (named by its label
+    when several runs are overlaid)."""
+    if not runs:
+        return []
+    marks = [m for m in fault_marks(runs[0]) if "sensor fails" in m[1]]
+    many = len(runs) > 1
+    for r, lab in zip(runs, labels):
+        detected = r.params["recovery"].get("trigger") == "detection"
+        marks += [m for m in fault_marks(r, f" ({lab})" if many and not detected else "")
+                  if "sensor fails" not in m[1]]
+    return marks
 
 
 _SPIKES = {}
@@ -309,7 +435,8 @@ class Report:
         self.S = store
         self.sections = {}
         self.summary = []  # (figure, scenario, thesis, measured, verdict)
-        self.plots = []  # (kind, names, out file, title)
+        self.plots = []  # (kind, names, out file, title, labels, options)
+        self.used = set()  # runs measured but drawn through a variant (not "unused")
 
     def add(self, key, text):
         self.sections[key] = text
@@ -317,8 +444,10 @@ class Report:
     def row(self, fig, scenario, thesis, measured, verdict):
         self.summary.append((fig, f"`{scenario}`", thesis, measured, verdict))
 
-    def plot(self, kind, names, out, title, labels=None):
-        self.plots.append((kind, names, out, title, labels))
+    def plot(self, kind, names, out, title, labels=None, window=None):
+        """window: (t0, t1) drawn; the fault and switch times of the runs' sidecars are
+        marked on every time panel."""
+        self.plots.append((kind, names, out, title, labels, {"window": window}))
 
     # ------------------------------------------------------------------ common blocks
     def error_rows(self, r):
@@ -740,6 +869,22 @@ class Report:
         parts = [("converges in ~2.5 s", ok_t), ("max j1 0.02 rad", ok_1), ("max j2 0.008 rad", ok_2)]
         verdict = ("matches" if all(p[1] for p in parts) else "differs") + " (" + \
             "; ".join(f"{n}: {'yes' if k else 'no'}" for n, k in parts) + ")"
+        # the same figure with the differenced error rate (a run of the edot study)
+        alt = self.edot_alternative("fig5_11_1")
+        if alt is not None:
+            d = alt
+            d1, d2 = d.metric("settling_time", 1), d.metric("settling_time", 2)
+            m1, m2 = max_abs(d, "e_true1", d.t >= 0), max_abs(d, "e_true2", d.t >= 0)
+            rows.append((f"with `--set controller.edot={edot_of(d)}` (`{d.name}`): converge j1 / j2; max \\|e_true1\\| / \\|e_true2\\|; "
+                         "time beyond the limit j1 / j2", "about 2.5 s; 0.02 / 0.008 rad; limits bind",
+                         f"{s_(d1)} / {s_(d2)}; {g(m1)} / {g(m2)} rad; "
+                         f"{d.metric('saturated_time', 1):.2f} / {d.metric('saturated_time', 2):.2f} s"))
+            dparts = [("converges in ~2.5 s", near(d1, 2.5), s_(d1)), ("max j1 0.02 rad", near(m1, 0.02), f"{g(m1)} rad"),
+                      ("max j2 0.008 rad", near(m2, 0.008), f"{g(m2)} rad")]
+            head = ("reproduced only with `controller.edot=difference`" if dparts[0][1] and dparts[1][1]
+                    else "not reproduced with `controller.edot=difference` either")
+            verdict = f"{verdict.replace('differs', 'differs with `reference`', 1)}; {head} (" + \
+                "; ".join(f"{n}: {'yes' if k else 'no'}, {x}" for n, k, x in dparts) + ")"
         body = [run_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
                 img("fig5_11_1.png", "Fig 5.11-1 reproduced") + "\n" +
                 img("fig5_11_1_dynamics.png", "Fig 5.11-1, torques (not in the thesis)"), "",
@@ -762,7 +907,23 @@ class Report:
                 ("time the PD output exceeded the limit j1 / j2 / j3", "",
                  " / ".join(f"{r2.metric('saturated_time', j):.2f} s" for j in (1, 2, 3)))]
         ok = in_range(s21, 1.0, 1.5)
-        verdict = "matches" if ok else f"differs (joint 1 converges in {s_(s21)}, thesis 1-1.5 s)"
+        verdict = "matches" if ok else f"differs with `reference` (joint 1 converges in {s_(s21)}, thesis 1-1.5 s)"
+        alt = self.edot_alternative("fig5_11_2")
+        if alt is not None:
+            d = alt
+            d1 = d.metric("settling_time", 1)
+            da = d.t >= (d1 if d1 is not None else 1e9)
+            dw = max_abs(d, "e_true1", da) if da.any() else float("nan")
+            rows.append((f"with `--set controller.edot={edot_of(d)}` (`{d.name}`): joint 1 converges; max \\|e_true1\\| after that",
+                         "1-1.5 s; within +-0.003 rad", f"{s_(d1)}; {g(dw)} rad"))
+            lo, hi = (1 - TOL_VALUE) * 1.0, (1 + TOL_VALUE) * 1.5
+            if in_range(d1, 1.0, 1.5):
+                verdict += f"; reproduced only with `controller.edot=difference` (joint 1 converges in {s_(d1)})"
+            elif d1 is not None and d1 <= 1.1 * hi:
+                verdict += (f"; reproduced only with `controller.edot=difference`, approximately (joint 1 converges in "
+                            f"{s_(d1)}: just outside the rule's {lo:.2f}-{hi:.2f} s)")
+            else:
+                verdict += f"; with `controller.edot=difference` joint 1 converges in {s_(d1)}"
         body = [run_line(r2), "", table(["quantity", "thesis", "measured"], rows), "",
                 img("fig5_11_2.png", "Fig 5.11-2 reproduced") + "\n" +
                 img("fig5_11_2_dynamics.png", "Fig 5.11-2, torques (not in the thesis)"), "",
@@ -772,6 +933,396 @@ class Report:
                  f"j1 converges in {s_(s21)}, then max {g(within)} rad", verdict)
         self.plot("fig1", ["fig5_11_2"], "fig5_11_2.png", "Fig 5.11-2 (TRAJ1, torque limits, adjusted gains)")
         self.plot("fig2", ["fig5_11_2"], "fig5_11_2_dynamics.png", "Fig 5.11-2 (TRAJ1, torque limits, adjusted gains)")
+
+    # ================================================================== Chapter 6
+    def parts_verdict(self, parts):
+        """'matches' if every (name, ok, detail) holds, else 'partly matches' / 'differs',
+        with each claim's yes/no."""
+        n_ok = sum(bool(ok) for _, ok, _ in parts)
+        head = "matches" if n_ok == len(parts) else ("partly matches" if n_ok else "differs")
+        return head + " (" + "; ".join(f"{name}: {'yes' if ok else 'no'}" + (f", {d}" if d else "")
+                                       for name, ok, d in parts) + ")"
+
+    def fault_line(self, r):
+        f = min(fault_list(r), key=lambda x: float(x["time"]))
+        rc = r.params["recovery"]
+        pol = f"`{rc['policy']}`" + (f" (trigger `{rc['trigger']}`)" if rc["policy"] != "none" else "")
+        kd, kp = r.params["controller"]["kd"], r.params["controller"]["kp"]
+        src = "/".join(r.params["sensors"]["source"])
+        return (f"Sources before the failure: {src}; fault: joint {f['joint']} `{f['mode']}` at "
+                f"{float(f['time']):g} s; recovery {pol}; Kp = ({', '.join(f'{x:g}' for x in kp)}), "
+                f"Kd = ({', '.join(f'{x:g}' for x in kd)}).")
+
+    def fig6_3_1(self):
+        r = self.S.get("fig6_3_1")
+        tf = fault_time(r)
+        before = (r.t >= TRANSIENT) & (r.t < tf)
+        after = r.t >= tf
+        cross = [(thr, first_above(r, "e_true2", thr, tf)) for thr in (0.01, 0.1, 1.0)]
+        k01 = int(np.searchsorted(r.t, tf + FAULT_TRANSIENT))
+        e2_01, e2_end = abs(float(r["e_true2"][k01])), abs(float(r["e_true2"][-1]))
+        t1 = cross[0][1]
+        back = None if t1 is None else first_below_after(r, "e_true2", ACCEPT_E2, t1)
+        rows = [("max \\|e_true2\\| before the failure (0.5 <= t < 1.5 s)", "",
+                 g(max_abs(r, "e_true2", before)) + " rad"),
+                ("time after the failure when \\|e_true2\\| first exceeds 0.01 / 0.1 / 1 rad",
+                 "control of the robot is lost",
+                 " / ".join("never" if t is None else f"{(t - tf) * 1000:.0f} ms" for _, t in cross)),
+                ("\\|e_true2\\| 0.1 s after the failure / at the end (t = 8 s)", "",
+                 f"{g(e2_01)} / {g(e2_end, 4) if e2_end < 1000 else f'{e2_end:.0f}'} rad"),
+                ("back within 0.01 rad after it left", "", "never" if back is None else f"at {back:.2f} s"),
+                ("joint 2: max \\|qd2\\| / peak \\|tau2\\| after the failure", "",
+                 f"{max_abs(r, 'qd2', after):.0f} rad/s / {max_abs(r, 'tau2', after):.0f} N m"),
+                ("joint 1 (sensor intact): max \\|e_true1\\| / peak \\|tau1\\| after the failure", "",
+                 f"{g(max_abs(r, 'e_true1', after))} rad / {max_abs(r, 'tau1', after):.0f} N m "
+                 f"(before: {g(max_abs(r, 'e_true1', before))} rad / {max_abs(r, 'tau1', before):.0f} N m)"),
+                ("joint 3: max \\|e_true3\\| after the failure", "",
+                 f"{g(max_abs(r, 'e_true3', after) * 1000)} mm")]
+        lost = cross[2][1] is not None and back is None
+        verdict = ("matches" if lost else "differs") + (
+            f" (joint 2's true error passes 1 rad {(cross[2][1] - tf) * 1000:.0f} ms after the "
+            f"failure and ends at {e2_end:.0f} rad)" if cross[2][1] is not None else
+            f" (max \\|e_true2\\| after the failure {g(max_abs(r, 'e_true2', after))} rad)")
+        body = [run_line(r), self.fault_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
+                img("fig6_3_1.png", "Fig 6.3-1 reproduced") + "\n" +
+                img("fig6_3_1_dynamics.png", "Fig 6.3-1, velocities, accelerations, torques"), "",
+                f"**Verdict: {verdict}.**"]
+        self.add("fig6_3_1", "\n".join(body))
+        self.row("6.3-1", "fig6_3_1", "joint-2 sensor fails at 1.5 s, no recovery: control of the robot is lost",
+                 f"\\|e_true2\\| {g(max_abs(r, 'e_true2', before))} rad before; > 0.01 rad after "
+                 f"{(t1 - tf) * 1000:.0f} ms, {e2_01:.1f} rad after 0.1 s, {e2_end:.0f} rad at 8 s" if t1 else "stays within 0.01 rad",
+                 verdict)
+        self.plot("fig1", ["fig6_3_1"], "fig6_3_1.png", "Fig 6.3-1 (TRAJ3, joint-2 sensor fails, no recovery)")
+        self.plot("fig2", ["fig6_3_1"], "fig6_3_1_dynamics.png", "Fig 6.3-1 (TRAJ3, joint-2 sensor fails, no recovery)")
+
+    def fig6_3_2(self):
+        r, n, b = self.S.get("fig6_3_2"), self.S.get("fig6_3_2__nofault"), self.S.get("fig5_4_2")
+        ra = self.S.get("fig6_3_2__after")
+        tf, ts = fault_time(r), switch_time(r)
+        ta = tf + FAULT_TRANSIENT
+        win = (r.t >= tf) & (r.t < ta)
+        e2_after = after_metric(ra, "max_abs_e_true_after_transient", 2)
+        ra_, na_ = r.steady(ta), n.steady(ta)
+        e2i, e2n = max_abs(r, "e2", ra_), max_abs(n, "e2", na_)
+        tg2, tg2n = quantile_abs(r, "e2", ra_, 0.99), quantile_abs(n, "e2", na_, 0.99)
+        t2, t2n = max_abs(r, "tau2", ra_), max_abs(n, "tau2", na_)
+        e1, e1n = max_abs(r, "e_true1", ra_), max_abs(n, "e_true1", na_)
+        q1, q1n = rms(r, "e_true1", ra_), rms(n, "e_true1", na_)
+        m3r, m3b = r.t >= TRANSIENT, b.t >= TRANSIENT
+        e3r, e3b = rms(r, "e3", m3r) * 1000, rms(b, "e3", m3b) * 1000
+        s3r, s3b = float(np.std(r["e3"][m3r])) * 1000, float(np.std(b["e3"][m3b])) * 1000
+        rows = [("switch of joint 2 to the camera", "at the failure (1.5 s)", f"t = {ts:.4f} s"),
+                (f"max \\|e_true2\\| after the switch transient (t >= {ta:g} s, every step)",
+                 "task completed (project acceptance: < 0.01 rad)",
+                 f"{g(e2_after)} rad (without the failure, `fig6_3_2__nofault`: {g(max_abs(n, 'e_true2', n.t >= ta))} rad; both at the t = 4 s transient of TRAJ3)"),
+                (f"max \\|e_true2\\| in the switch transient ({tf:g} <= t < {ta:g} s)", "",
+                 f"{g(max_abs(r, 'e_true2', win))} rad"),
+                (f"joint 2 error the PD sees after the switch (t >= {ta:g} s, without 4-4.5 s): max / 99th percentile of \\|e2\\|",
+                 "spikes in the joint-2 error",
+                 f"{g(e2i)} / {g(tg2)} rad (image) vs {g(e2n)} / {g(tg2n)} rad without the failure (joint sensor)"),
+                ("joint 2: peak \\|tau2\\| after the switch (same window)", "",
+                 f"{t2:.0f} vs {t2n:.1f} N m without the failure"),
+                ("joint 1: max \\|e_true1\\| / RMS e_true1 after the switch (same window)",
+                 "the spikes also influence joint 1",
+                 f"{g(e1)} / {g(q1)} vs {g(e1n)} / {g(q1n)} rad without the failure"),
+                ("joint 3 error (f), t >= 0.5 s: RMS / standard deviation",
+                 "smaller than in Fig 5.4-2(f) (every joint on the camera)",
+                 f"{e3r:.2f} / {s3r:.2f} mm (joint sensor) vs {e3b:.2f} / {s3b:.2f} mm (Fig 5.4-2, image error)")]
+        parts = [("task completed", e2_after < ACCEPT_E2, f"{g(e2_after)} rad"),
+                 ("spikes in the joint-2 error", e2i > 2 * e2n, f"x {ratio(e2i, e2n):.0f}"),
+                 ("joint 1 influenced", e1 > 1.1 * e1n, f"max x {ratio(e1, e1n):.1f}"),
+                 ("joint 3 error smaller than Fig 5.4-2's", e3r < 0.9 * e3b,
+                  f"RMS {e3r:.2f} vs {e3b:.2f} mm; its fluctuation is {'smaller' if s3r < 0.9 * s3b else 'not smaller'} (std {s3r:.2f} vs {s3b:.2f} mm)")]
+        verdict = self.parts_verdict(parts)
+        body = [run_line(r), self.fault_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
+                img("fig6_3_2.png", "Fig 6.3-2 reproduced") + "\n" +
+                img("fig6_3_2_dynamics.png", "Fig 6.3-2, velocities, accelerations, torques"), "",
+                f"**Verdict: {verdict}.**"]
+        self.add("fig6_3_2", "\n".join(body))
+        self.row("6.3-2", "fig6_3_2", "full recovery by vision at 1.5 s: task completed; spikes in the joint-2 error, also in joint 1; j3 error smaller than Fig 5.4-2",
+                 f"max \\|e_true2\\| after 1.6 s {g(e2_after)} rad; \\|e2\\| up to {g(e2i)} rad (x {ratio(e2i, e2n):.0f}); "
+                 f"max \\|e_true1\\| x {ratio(e1, e1n):.1f}; RMS e3 {e3r:.2f} vs {e3b:.2f} mm", verdict)
+        self.plot("fig1", ["fig6_3_2"], "fig6_3_2.png", "Fig 6.3-2 (TRAJ3, joint-2 sensor fails, full recovery by vision)")
+        self.plot("fig2", ["fig6_3_2"], "fig6_3_2_dynamics.png", "Fig 6.3-2 (TRAJ3, joint-2 sensor fails, full recovery by vision)")
+
+    def detected_rows(self, d, a):
+        """Rows shared by the detected variants: detection time, latency, false alarms."""
+        j = fault_joint(d)
+        tf, td, ts = fault_time(d), detected_at(d, j), switch_time(d)
+        others = [k for k in (1, 2, 3) if k != j and detected_at(d, k) is not None]
+        fa = int(d.metrics.get("false_alarms", 0))
+        rows = [("fault", "", f"joint {j} sensor `{min(fault_list(d), key=lambda x: float(x['time']))['mode']}` "
+                 f"at {tf:g} s: its reading stays plausible, only its disagreement with the camera shows it"),
+                ("detected at / latency", f"(beyond the thesis; project acceptance: within {ACCEPT_LATENCY * 1000:.0f} ms)",
+                 "never" if td is None else f"t = {td:.4f} s / {(td - tf) * 1000:.1f} ms "
+                 f"({d.params['detection']['samples']} consecutive samples over the threshold)"),
+                ("recovery started", "at the detection", "never" if ts is None else f"t = {ts:.4f} s"),
+                ("false alarms / detections on the healthy joints", "none",
+                 f"{fa} / " + (", ".join(f"joint {k}" for k in others) if others else "none"))]
+        ok = (td is not None and 0 < td - tf < ACCEPT_LATENCY and fa == 0 and not others
+              and ts is not None and abs(ts - td) < 1e-9)
+        return rows, ok, tf, td
+
+    def fig6_3_2_detected(self):
+        d, a = self.S.get("fig6_3_2_detected"), self.S.get("fig6_3_2")
+        da, aa = self.S.get("fig6_3_2_detected__after"), self.S.get("fig6_3_2__after")
+        rows, ok, tf, td = self.detected_rows(d, a)
+        ta = tf + FAULT_TRANSIENT
+        wd, wa = (d.t >= tf) & (d.t < ta), (a.t >= tf) & (a.t < ta)
+        e2d = after_metric(da, "max_abs_e_true_after_transient", 2)
+        e2a = after_metric(aa, "max_abs_e_true_after_transient", 2)
+        rows += [(f"max \\|e_true2\\| / peak \\|tau2\\| / peak \\|tau1\\| from the failure to {ta:g} s", "",
+                  f"{g(max_abs(d, 'e_true2', wd))} rad / {max_abs(d, 'tau2', wd):.0f} N m / {max_abs(d, 'tau1', wd):.0f} N m "
+                  f"(announced switch: {g(max_abs(a, 'e_true2', wa))} rad / {max_abs(a, 'tau2', wa):.0f} N m / {max_abs(a, 'tau1', wa):.0f} N m)"),
+                 (f"max \\|e_true2\\| after the switch transient (t >= {ta:g} s, every step)", "< 0.01 rad",
+                  f"{g(e2d)} rad (announced: {g(e2a)} rad)")]
+        ok = ok and e2d < ACCEPT_E2
+        verdict = (("meets the project's acceptance" if ok else "fails the project's acceptance") +
+                   (f" (latency {(td - tf) * 1000:.1f} ms, no false alarm, max \\|e_true2\\| after {ta:g} s "
+                    f"{g(e2d)} rad); during the latency the frozen reading lets joint 2's true error reach "
+                    f"{g(max_abs(d, 'e_true2', wd))} rad" if td is not None else " (not detected)"))
+        zoom = (tf - ZOOM_BEFORE, ta)
+        body = [run_line(d), self.fault_line(d), "", table(["quantity", "thesis", "measured"], rows), "",
+                img("fig6_3_2_detected.png", "Fig 6.3-2 with fault detection, around the failure") + "\n" +
+                img("fig6_3_2_detected_dynamics.png", "Fig 6.3-2 with fault detection, around the failure: velocities, accelerations, torques"), "",
+                f"Figures: {zoom[0]:g} <= t <= {zoom[1]:g} s, every step (`fig6_3_2_detected__zoom`, "
+                f"`fig6_3_2__zoom`: the same runs up to {ta:g} s with `output.log_every=1`), detected and "
+                "announced switch overlaid. Over the whole run the panels are those of Fig 6.3-2.", "",
+                f"**Verdict: {verdict}.**"]
+        self.add("fig6_3_2_detected", "\n".join(body))
+        self.row("6.3-2 detected", "fig6_3_2_detected", "(beyond the thesis) the frozen joint-2 sensor found by the camera residual",
+                 "detected after " + ("never" if td is None else f"{(td - tf) * 1000:.1f} ms") +
+                 f"; {int(d.metrics.get('false_alarms', 0))} false alarms; max \\|e_true2\\| {g(max_abs(d, 'e_true2', wd))} rad in the transient, {g(e2d)} rad after {ta:g} s",
+                 verdict)
+        self.used.add("fig6_3_2_detected")
+        labels = ["detected", "announced"]
+        t_ = f"Fig 6.3-2, detected vs announced switch, t in [{zoom[0]:g}, {zoom[1]:g}] s"
+        self.plot("fig1", ["fig6_3_2_detected__zoom", "fig6_3_2__zoom"], "fig6_3_2_detected.png", t_, labels, zoom)
+        self.plot("fig2", ["fig6_3_2_detected__zoom", "fig6_3_2__zoom"], "fig6_3_2_detected_dynamics.png", t_, labels, zoom)
+
+    def false_alarms(self):
+        folder = os.path.join(self.S.folder, FALSE_ALARMS)
+        try:
+            with open(os.path.join(folder, "manifest.json"), encoding="utf-8") as f:
+                man = json.load(f)
+            with open(os.path.join(folder, "summary.csv"), encoding="utf-8", newline="") as f:
+                rows_ = list(csv.DictReader(f))
+        except (OSError, ValueError) as exc:
+            raise ReportError(f"{folder}: no readable false-alarm sweep ({exc}); run scripts/reproduce_thesis.sh")
+        if not rows_:
+            raise ReportError(f"{folder}/summary.csv: no runs")
+        try:
+            fa = [int(float(x["false_alarms"])) for x in rows_]
+            det = [any(x[f"fault_detected_at{j}"] not in ("", "nan") for j in (1, 2, 3)) for x in rows_]
+            div = [int(float(x["diverged"])) for x in rows_]
+        except (KeyError, ValueError) as exc:
+            raise ReportError(f"{folder}/summary.csv: missing or bad column ({exc})")
+        par = man.get("parameters", {})
+        noise = par.get("errors", {}).get("image_noise", {})
+        sets = " ".join(f"--set '{x}'" if any(c in x for c in "[] ") else f"--set {x}" for x in man.get("set", []))
+        text = [f"Sweep: `vservo-sim sweep {man.get('scenario', '?')} {sets} --seeds {man.get('seeds', len(rows_))}` "
+                f"(`runs/thesis/{FALSE_ALARMS}/`): no fault configured ({len(par.get('faults', []))} in its parameters), "
+                f"image noise {'on' if noise.get('enabled') else 'off'} (max {noise.get('max', 0):g} {noise.get('unit', '')}, "
+                f"sigma {noise.get('sigma', 0):.3g}), the derived thresholds, "
+                f"{par.get('simulation', {}).get('duration', 0):g} s each; base seed {man.get('base_seed', '?')}.", "",
+                table(["runs", "false alarms (sum over the runs)", "runs with a detection on any joint", "diverged"],
+                      [[len(rows_), sum(fa), sum(det), sum(div)]]), "",
+                f"**Verdict: {'no false alarm' if sum(fa) == 0 and sum(det) == 0 else f'{sum(fa)} false alarms'} in "
+                f"{len(rows_)} noisy runs without a fault.**"]
+        self.add("false_alarms", "\n".join(text))
+        self.false_alarm_count = (len(rows_), sum(fa))
+
+    def fig6_4_1(self):
+        r, c, ra = self.S.get("fig6_4_1"), self.S.get("fig6_4_1__camera"), self.S.get("fig6_4_1__after")
+        ts, tf = switch_time(r), fault_time(r)
+        a = r.t >= ts
+        pre = (r.t >= TRANSIENT) & (r.t < tf)
+        v0 = [speed_before(r, ts, j) for j in (1, 2, 3)]
+        rest = rest_time(r, ts)
+        per = [rest_time(r, ts, (j,)) for j in (1, 2, 3)]
+        pk = [after_metric(ra, "peak_abs_tau_after_transient", j) for j in (1, 2, 3)]
+        pre_pk = [max_abs(r, f"tau{j}", pre) for j in (1, 2, 3)]
+        t01 = [x for x in (first_below_after(r, "qd1", 0.1, ts),)][0]
+        last = r.t >= r.t[-1] - 1.0
+        crest = rest_time(c, switch_time(c))
+        cpk = [max_abs(c, f"tau{j}", c.t >= switch_time(c)) for j in (1, 2)]
+        rows = [("joint speeds at the stop command", "w1 = w2 = 4 rad/s, 0.1 m/s",
+                 " / ".join(f"{v:.2f}" for v in v0) + " rad/s, rad/s, m/s"),
+                ("every joint at rest for good (\\|qd\\| < 0.001 rad/s, m/s)", "cannot stop smoothly",
+                 ("not by the end of the run" if rest is None else f"from t = {rest:.3f} s") + "; joints 1 / 2 / 3: " +
+                 " / ".join("never" if x is None else f"{x:.3f} s" for x in per)),
+                ("joint 1: \\|qd1\\| below 0.1 rad/s after / peak \\|qdd1\\| after the stop", "",
+                 ("never" if t01 is None else f"{(t01 - ts) * 1000:.0f} ms") + f" / {max_abs(r, 'qdd1', a):.0f} rad/s^2"),
+                ("joint 2 (dead sensor): max \\|qd2\\| after the stop / at the end", "",
+                 f"{max_abs(r, 'qd2', a):.1f} / {abs(float(r['qd2'][-1])):.1f} rad/s"),
+                ("joint 1: max \\|qd1\\| in the last second", "", f"{max_abs(r, 'qd1', last):.2f} rad/s"),
+                ("peak \\|tau\\| j1 / j2 / j3 after the stop (every step)", "\"sharp braking of the joint actuators\"",
+                 " / ".join(f"{x:.0f}" for x in pk) + " (before the failure, t >= 0.5 s: " +
+                 " / ".join(f"{x:.0f}" for x in pre_pk) + ") N m, N m, N"),
+                ("the same stop with joint 2 on the camera (`fig6_4_1__camera`, `recovery.stop_uses_camera=true`): at rest from / peak \\|tau1\\| / \\|tau2\\|", "",
+                 ("never" if crest is None else f"t = {crest:.3f} s") + f" / {cpk[0]:.0f} / {cpk[1]:.0f} N m")]
+        harsh = rest is None or any(pk[j] > 10 * max(pre_pk[j], 1.0) for j in (0, 1))
+        not_rest = [str(j) for j, x in zip((1, 2, 3), per) if x is None]
+        if not_rest:
+            head = f" (joint{'s' if len(not_rest) > 1 else ''} {' and '.join(not_rest)} not at rest by the end; "
+        else:
+            head = f" (at rest from {rest:.2f} s; "
+        verdict = (("matches" if harsh else "differs") + head +
+                   f"joint 2 reaches {max_abs(r, 'qd2', a):.0f} rad/s; peak torques {pk[0]:.0f} / {pk[1]:.0f} N m "
+                   f"against {max(pre_pk[:2]):.0f} N m before the failure)")
+        body = [run_line(r), self.fault_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
+                img("fig6_4_1.png", "Fig 6.4-1 reproduced") + "\n" +
+                img("fig6_4_1_dynamics.png", "Fig 6.4-1, velocities, accelerations, torques"), "",
+                f"**Verdict: {verdict}.**"]
+        self.add("fig6_4_1", "\n".join(body))
+        self.row("6.4-1", "fig6_4_1", "fast TRAJ1 (4 rad/s), joint-2 sensor fails at 2.5 s, immediate stop: the robot cannot stop smoothly",
+                 ("not at rest by 8 s" if rest is None else f"at rest from {rest:.2f} s") +
+                 f"; max \\|qd2\\| {max_abs(r, 'qd2', a):.0f} rad/s after the stop; peak tau1 / tau2 {pk[0]:.0f} / {pk[1]:.0f} N m",
+                 verdict)
+        self.plot("fig1", ["fig6_4_1"], "fig6_4_1.png", "Fig 6.4-1 (fast TRAJ1, joint-2 sensor fails, immediate stop)")
+        self.plot("fig2", ["fig6_4_1"], "fig6_4_1_dynamics.png", "Fig 6.4-1 (fast TRAJ1, joint-2 sensor fails, immediate stop)")
+        self.stop_peaks = pk
+
+    def fig6_4_2(self):
+        r, ra = self.S.get("fig6_4_2"), self.S.get("fig6_4_2__after")
+        ts, tf = switch_time(r), fault_time(r)
+        rc = r.params["recovery"]
+        T = float(rc["decel_time"])
+        a = r.t >= ts
+        pre = (r.t >= TRANSIENT) & (r.t < tf)
+        v0 = [speed_before(r, ts, j) for j in (1, 2, 3)]
+        vmax = [max_abs(r, f"qd{j}", a) for j in (1, 2, 3)]
+        rest = rest_time(r, ts)
+        per = [rest_time(r, ts, (j,)) for j in (1, 2, 3)]
+        pk = [after_metric(ra, "peak_abs_tau_after_transient", j) for j in (1, 2, 3)]
+        pre_pk = [max_abs(r, f"tau{j}", pre) for j in (1, 2, 3)]
+        stop = getattr(self, "stop_peaks", None)
+        rows = [("desired velocities after the switch", "reduced harmonically to zero (TRAJ2's form)",
+                 f"v0 cos(pi/2 (t - {ts:g}) / {T:g} s) from v0 = " + " / ".join(f"{v:.2f}" for v in v0) +
+                 f"; decel_time {T:g} s is a choice; held below {' / '.join(f'{x:g}' for x in rc['stop_speed'])}"),
+                ("every joint at rest for good (\\|qd\\| < 0.001 rad/s, m/s)", "smooth harmonic stop",
+                 ("not by the end" if rest is None else f"from t = {rest:.3f} s ({rest - ts:.2f} s after the switch)") +
+                 "; joints 1 / 2 / 3: " + " / ".join("never" if x is None else f"{x:.3f} s" for x in per)),
+                ("max \\|qd\\| j1 / j2 / j3 after the switch", "\"a smooth velocity reducing procedure\"",
+                 " / ".join(f"{x:.2f}" for x in vmax) + " (at the switch " + " / ".join(f"{x:.2f}" for x in v0) + ") rad/s, rad/s, m/s"),
+                ("peak \\|tau\\| j1 / j2 / j3 after 2.5 s (every step)", "some spikes in the torque of joint 2",
+                 " / ".join(f"{x:.0f}" for x in pk) + " (before the failure, t >= 0.5 s: " +
+                 " / ".join(f"{x:.0f}" for x in pre_pk) + ")" +
+                 (f"; immediate stop (Fig 6.4-1): {' / '.join(f'{x:.0f}' for x in stop)}" if stop else "")),
+                ("joint 2: max \\|e_true2\\| / max \\|e2\\| (image) after the switch", "some spikes in the displacement of joint 2",
+                 f"{g(max_abs(r, 'e_true2', a))} / {g(max_abs(r, 'e2', a))} rad (before, t >= 0.5 s: "
+                 f"{g(max_abs(r, 'e_true2', pre))} / {g(max_abs(r, 'e2', pre))} rad)")]
+        parts = [("at rest", rest is not None and rest <= ts + T + 0.5,
+                  "never" if rest is None else f"{rest - ts:.2f} s after the switch"),
+                 ("no joint faster than at the switch", all(vm <= 1.05 * v + 1e-9 for vm, v in zip(vmax, v0)),
+                  f"+{max(100 * (vm / v - 1) if v > 0 else 0 for vm, v in zip(vmax, v0)):.1f} %"),
+                 ("torques below the immediate stop's", bool(stop) and all(pk[j] < stop[j] for j in (0, 1)),
+                  f"{pk[0]:.0f} / {pk[1]:.0f} N m" + (f" vs {stop[0]:.0f} / {stop[1]:.0f}" if stop else ""))]
+        verdict = self.parts_verdict(parts)
+        body = [run_line(r), self.fault_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
+                img("fig6_4_2.png", "Fig 6.4-2 reproduced") + "\n" +
+                img("fig6_4_2_dynamics.png", "Fig 6.4-2, velocities, accelerations, torques"), "",
+                f"**Verdict: {verdict}.**"]
+        self.add("fig6_4_2", "\n".join(body))
+        self.row("6.4-2", "fig6_4_2", "as 6.4-1, joint 2 switched to the camera, harmonic stop: smooth stop, some spikes in joint 2",
+                 ("never at rest" if rest is None else f"at rest for good from {rest:.2f} s") +
+                 f"; max \\|qd2\\| {vmax[1]:.2f} rad/s (at the switch {v0[1]:.2f}); peak tau after 2.5 s " +
+                 " / ".join(f"{x:.0f}" for x in pk), verdict)
+        self.plot("fig1", ["fig6_4_2"], "fig6_4_2.png", "Fig 6.4-2 (fast TRAJ1, joint-2 sensor fails, harmonic stop by vision)")
+        self.plot("fig2", ["fig6_4_2"], "fig6_4_2_dynamics.png", "Fig 6.4-2 (fast TRAJ1, joint-2 sensor fails, harmonic stop by vision)")
+
+    def fig6_4_2_detected(self):
+        d, a = self.S.get("fig6_4_2_detected"), self.S.get("fig6_4_2")
+        da, aa = self.S.get("fig6_4_2_detected__after"), self.S.get("fig6_4_2__after")
+        rows, ok, tf, td = self.detected_rows(d, a)
+        T = float(d.params["recovery"]["decel_time"])
+        ts, tsa = switch_time(d), switch_time(a)
+        rest = rest_time(d, tf) if ts is not None else None
+        rest_a = rest_time(a, tsa)
+        pk = [after_metric(da, "peak_abs_tau_after_transient", j) for j in (1, 2)]
+        pka = [after_metric(aa, "peak_abs_tau_after_transient", j) for j in (1, 2)]
+        ad, aa_ = d.t >= tf, a.t >= tf
+        rows += [("every joint at rest for good", "",
+                  ("not by the end" if rest is None else f"from t = {rest:.3f} s") + f" (announced: {rest_a:.3f} s)"),
+                 ("max \\|qd2\\| after the failure", "", f"{max_abs(d, 'qd2', ad):.2f} rad/s (announced: {max_abs(a, 'qd2', aa_):.2f})"),
+                 ("peak \\|tau1\\| / \\|tau2\\| after the failure (every step)", "",
+                  f"{pk[0]:.0f} / {pk[1]:.0f} N m (announced: {pka[0]:.0f} / {pka[1]:.0f})"),
+                 ("max \\|e_true2\\| after the failure", "", f"{g(max_abs(d, 'e_true2', ad))} rad (announced: {g(max_abs(a, 'e_true2', aa_))})")]
+        ok = ok and rest is not None and ts is not None and rest <= ts + T + 0.5
+        verdict = (("meets the project's acceptance" if ok else "fails the project's acceptance") +
+                   (f" (latency {(td - tf) * 1000:.1f} ms, no false alarm, at rest {rest - ts:.2f} s after the detection); "
+                    f"the {(td - tf) * 1000:.1f} ms on the frozen reading cost a {pk[1]:.0f} N m joint-2 torque and "
+                    f"{max_abs(d, 'qd2', ad):.1f} rad/s (announced: {pka[1]:.0f} N m, {max_abs(a, 'qd2', aa_):.1f} rad/s)"
+                    if ok else ""))
+        zoom = (tf - ZOOM_BEFORE, tf + FAULT_TRANSIENT)
+        body = [run_line(d), self.fault_line(d), "", table(["quantity", "thesis", "measured"], rows), "",
+                img("fig6_4_2_detected.png", "Fig 6.4-2 with fault detection, around the failure") + "\n" +
+                img("fig6_4_2_detected_dynamics.png", "Fig 6.4-2 with fault detection, around the failure: velocities, accelerations, torques"), "",
+                f"Figures: {zoom[0]:g} <= t <= {zoom[1]:g} s, every step (`fig6_4_2_detected__zoom`, "
+                f"`fig6_4_2__zoom`), detected and announced switch overlaid. Over the whole run the panels are those of Fig 6.4-2.", "",
+                f"**Verdict: {verdict}.**"]
+        self.add("fig6_4_2_detected", "\n".join(body))
+        self.row("6.4-2 detected", "fig6_4_2_detected", "(beyond the thesis) the frozen joint-2 sensor found by the camera residual, then the harmonic stop",
+                 "detected after " + ("never" if td is None else f"{(td - tf) * 1000:.1f} ms") +
+                 f"; {int(d.metrics.get('false_alarms', 0))} false alarms; " +
+                 ("never at rest" if rest is None else f"at rest from {rest:.2f} s") + f"; peak tau2 {pk[1]:.0f} N m",
+                 verdict)
+        self.used.add("fig6_4_2_detected")
+        labels = ["detected", "announced"]
+        t_ = f"Fig 6.4-2, detected vs announced switch, t in [{zoom[0]:g}, {zoom[1]:g}] s"
+        self.plot("fig1", ["fig6_4_2_detected__zoom", "fig6_4_2__zoom"], "fig6_4_2_detected.png", t_, labels, zoom)
+        self.plot("fig2", ["fig6_4_2_detected__zoom", "fig6_4_2__zoom"], "fig6_4_2_detected_dynamics.png", t_, labels, zoom)
+
+    def chapter6(self):
+        self.fig6_3_1()
+        self.fig6_3_2()
+        self.fig6_3_2_detected()
+        self.false_alarms()
+        self.fig6_4_1()
+        self.fig6_4_2()
+        self.fig6_4_2_detected()
+
+    def study_edot_ch6(self):
+        """Chapter 6 under the differenced error rate (the KEY__difference runs carry
+        metrics.transient at the end of the switch transient / the failure)."""
+        rows = []
+        for key in ("fig6_3_2", "fig6_4_2"):
+            ref, dif = self.S.get(key), self.S.get(f"{key}__difference")
+            after = self.S.get(f"{key}__after")
+            ts = switch_time(ref)
+            tr = float(dif.params["metrics"]["transient"])
+            label = "6.3-2" if key == "fig6_3_2" else "6.4-2"
+            cells = {}
+            for name, r, m in (("reference", ref, after), ("difference", dif, dif)):
+                a = r.t >= ts
+                c = [f"{g(m.metric('max_abs_e_true_after_transient', 2))} rad",
+                     f"{max_abs(r, 'qd1', a):.2f} / {max_abs(r, 'qd2', a):.2f} rad/s",
+                     f"{m.metric('peak_abs_tau_after_transient', 1):.0f} / {m.metric('peak_abs_tau_after_transient', 2):.0f} N m; "
+                     f"{int(np.count_nonzero(np.abs(r['tau2'][a]) >= 1000))} of {int(a.sum())}"]
+                if key == "fig6_4_2":
+                    rest = rest_time(r, ts)
+                    first = first_rest(r, ts)
+                    n_, q1, q2 = restarts(r, ts)
+                    c.append(("never" if first is None else f"{first:.2f} s") + " / " +
+                             ("never" if rest is None else f"{rest:.2f} s") +
+                             (f"; {n_} restart{'s' if n_ != 1 else ''}, up to {q1:.2f} / {q2:.2f} rad/s" if n_ else "; no restart"))
+                cells[name] = c
+            qs = [f"max \\|e_true2\\| after t = {tr:g} s (every step)",
+                  "max \\|qd1\\| / \\|qd2\\| after the switch",
+                  f"peak \\|tau1\\| / \\|tau2\\| after t = {tr:g} s (every step); logged samples with \\|tau2\\| >= 1 kN m after the switch"]
+            if key == "fig6_4_2":
+                qs.append("every joint first at rest / at rest for good (\\|qd\\| < 0.001); motion after the first standstill")
+            for q, x, y in zip(qs, cells["reference"], cells["difference"]):
+                rows.append([label, q, x, y])
+        self.add("study_edot_ch6", table(["figure", "quantity", "`reference` (scenarios)", "`difference`"], rows))
+
+    def edot_alternative(self, key):
+        """The `difference` run of the edot study for a figure run with another source."""
+        main = self.S.get(key)
+        name = f"{key}__difference"
+        if edot_of(main) == "difference" or not self.S.has(name):
+            return None
+        return self.S.get(name)
 
     # ------------------------------------------------------------------ summary
     def make_summary(self):
@@ -1018,7 +1569,9 @@ class Report:
                  ("5.7-1", "Kp1", [("1200 (scenario)", "fig5_7_1", "fig5_7_1__nodist"),
                                    ("11200", "fig5_7_1__kp11200", "fig5_7_1__kp11200_nodist")]),
                  ("5.7-2", "Kp1", [("160 (scenario)", "fig5_7_2", "fig5_7_2__nodist"),
-                                   ("1600", "fig5_7_2__kp1600", "fig5_7_2__kp1600_nodist")])]
+                                   ("1600", "fig5_7_2__kp1600", "fig5_7_2__kp1600_nodist")]),
+                 ("6.3-1", "Kd1", [("10 (scenario)", "fig6_3_1", None), ("100", "fig6_3_1__kd100", None)]),
+                 ("6.3-2", "Kd1", [("10 (scenario)", "fig6_3_2", None), ("100", "fig6_3_2__kd100", None)])]
         for label, gain, variants in cases:
             for vname, name, nod in variants:
                 r = self.S.get(name)
@@ -1097,21 +1650,29 @@ def draw_edot_5111(runs, title):
 
 def draw_all(rep, store, folder):
     figs = []
-    for kind, names, out, title, labels in rep.plots:
+    for kind, names, out, title, labels, opts in rep.plots:
         path = os.path.join(folder, out)
         if kind in ("fig1", "fig2", "imgerr"):
-            runs = [store.get(n).run for n in names]
-            for r, lab in zip(runs, labels or [store.get(n).name for n in names]):
+            loaded = [store.get(n) for n in names]
+            labels = labels or [x.name for x in loaded]
+            runs = [x.run for x in loaded]
+            marks = marks_for(loaded, labels)
+            if opts.get("window"):
+                runs = [copy.copy(r) for r in runs]  # window() replaces the copy's columns
+                for r in runs:
+                    r.window(*opts["window"])
+            for r, lab in zip(runs, labels):
                 r.label = lab
-            src = store.get(names[0])
-            sets = " ".join(x for x in src.sets.split() if not x.startswith("output."))
+            src = loaded[0]
+            sets = " ".join(x for x in src.sets.split() if not x.startswith("output.")
+                            and not (opts.get("window") and x.startswith("simulation.duration")))
             full = f"{title}, scenarios/{src.scenario}.yaml" + (f" --set {sets}" if sets else "")
             if kind == "fig1":
-                fig = P.draw_fig1(runs, full, False)
+                fig = P.draw_fig1(runs, full, False, marks)
             elif kind == "fig2":
-                fig = P.draw_fig2(runs, full, False, False)
+                fig = P.draw_fig2(runs, full, False, False, marks)
             else:
-                fig = P.draw_image_errors(runs, full, False)
+                fig = P.draw_image_errors(runs, full, False, marks)
         elif kind == "edot_torque":
             fig = draw_edot_torque([store.get(n) for n in names], title)
         elif kind == "edot_5111":
@@ -1207,14 +1768,16 @@ def main(argv=None):
         rep.fig5_8_9()
         rep.fig5_10()
         rep.fig5_11()
+        rep.chapter6()
         rep.make_summary()
         rep.study_rounding()
         rep.study_edot()
+        rep.study_edot_ch6()
         rep.study_joint2()
         rep.study_redraw()
         rep.study_noise()
         rep.study_gains()
-        covered = {n for _, names, *_ in rep.plots for n in names}
+        covered = {n for _, names, *_ in rep.plots for n in names} | rep.used
         for n in store.main_names():
             if n not in covered:
                 print(f"{PROG}: note: {n} ran but is not part of the report")

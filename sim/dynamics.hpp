@@ -17,6 +17,9 @@ Vec3 friction_forces(const Robot& r, const Vec3& qd);
 
 // (q, qd, tau) => qdd = M^-1 (tau - N - F) (rad/s^2, rad/s^2, m/s^2)
 Vec3 forward_dynamics(const Robot& r, const Vec3& q, const Vec3& qd, const Vec3& tau);
+// The same with cos q2, sin q2 already known (M and N depend on q through q2 only).
+Vec3 forward_dynamics(const Robot& r, double cos_q2, double sin_q2, const Vec3& qd,
+                      const Vec3& tau);
 
 // (q, qd, qdd) => tau = M qdd + N + F
 Vec3 inverse_dynamics(const Robot& r, const Vec3& q, const Vec3& qd, const Vec3& qdd);

@@ -7,8 +7,11 @@ namespace vservo {
 
 JointOrigins forward_kinematics(const Robot& r, const Vec3& q) {
   const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
-  const double c12 = std::cos(q[0] - q[1]), s12 = std::sin(q[0] - q[1]);
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double c12 = c1 * c2 + s1 * s2, s12 = s1 * c2 - c1 * s2;  // of q1 - q2
   JointOrigins o;
+  o.cos_q2 = c2;
+  o.sin_q2 = s2;
   o.O1 = Vec3(r.a1 * c1, r.a1 * s1, r.d1);
   o.O2 = Vec3(o.O1.x() + r.a2 * c12, o.O1.y() + r.a2 * s12, r.d1);
   o.O3 = Vec3(o.O2.x(), o.O2.y(), r.d1 - q[2]);

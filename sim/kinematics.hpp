@@ -10,6 +10,7 @@ struct JointOrigins {
   Vec3 O1;  // elbow axis on the top plane, m (B)
   Vec3 O2;  // prismatic axis on the top plane, m (B)
   Vec3 O3;  // end point, m (B)
+  double cos_q2 = 1.0, sin_q2 = 0.0;  // of the pose: the dynamics reuse them
 };
 
 // q (rad, rad, m) => O1, O2, O3

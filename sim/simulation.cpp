@@ -49,7 +49,7 @@ ImagePoints delivered_image(const Model& m, State& s) {
       // Rendered: search where the marks were last seen; coordinate noise on what is found.
       const FrameQueue& q = s.overhead_frames;
       const ImagePoints* last =
-          q.captured > 0 ? &q.frames[static_cast<std::size_t>(q.captured - 1) % q.frames.size()]
+          q.captured > 0 ? &q.frames[static_cast<std::size_t>(q.captured - 1) & (FrameQueue::kRing - 1)]
                          : nullptr;
       const long frame = std::max(s.overhead_frames.captured, s.side_frames.captured);
       shot = m.pixels->measure(s.origins, last, stream_seed(m.seed, 1000 + static_cast<std::uint64_t>(frame)));
@@ -98,7 +98,8 @@ void stage_control(const Model& m, State& s) {
 
 void stage_dynamics(const Model& m, State& s) {
   s.tau_dist = disturbance_at(m.errors.disturbance, s.t);
-  s.qdd = forward_dynamics(s.robot, s.q, s.qd, s.tau + s.tau_dist);
+  // cos q2, sin q2 of this pose come from the kinematics of stage_measure
+  s.qdd = forward_dynamics(s.robot, s.origins.cos_q2, s.origins.sin_q2, s.qd, s.tau + s.tau_dist);
 }
 
 void stage_integrate(const Model& m, State& s) {

@@ -24,7 +24,7 @@ void stage_sense(const Model& m, State& s);
 void stage_detect(const Model& m, State& s);
 // (source, q_des_img, q_img, ref, q_sens, qd_sens, qd) => e, edot, tau_cmd, tau
 void stage_control(const Model& m, State& s);
-// (q, qd, tau, t, robot) => tau_dist, qdd
+// (q, qd, tau, t, robot, origins' cos/sin q2) => tau_dist, qdd
 void stage_dynamics(const Model& m, State& s);
 // (q, qd, qdd, tau, tau_dist, robot) => q, qd, step, t
 void stage_integrate(const Model& m, State& s);

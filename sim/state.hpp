@@ -11,16 +11,18 @@ namespace vservo {
 
 // The frames a camera has captured and not yet delivered: a ring of the last latency + 1.
 struct FrameQueue {
-  std::array<ImagePoints, CameraTiming::kMaxLatency + 1> frames;
+  static constexpr std::size_t kRing = 16;  // >= kMaxLatency + 1, a power of two: cheap index
+  static_assert(kRing >= CameraTiming::kMaxLatency + 1);
+  std::array<ImagePoints, kRing> frames;
   long captured = 0;       // frames captured so far
   double next_time = 0.0;  // s, when the next frame is due
 
   // The frame `latency` frames before the newest (the first one until enough are in).
   const ImagePoints& delivered(int latency, long& index) const {
     index = std::max(0L, captured - 1 - latency);
-    return frames[static_cast<std::size_t>(index) % frames.size()];
+    return frames[static_cast<std::size_t>(index) & (kRing - 1)];
   }
-  void push(const ImagePoints& p) { frames[static_cast<std::size_t>(captured++) % frames.size()] = p; }
+  void push(const ImagePoints& p) { frames[static_cast<std::size_t>(captured++) & (kRing - 1)] = p; }
 };
 
 struct State {

@@ -12,14 +12,16 @@
 #include "sim/measurement.hpp"
 #include "sim/simulation.hpp"
 
+#include "support.hpp"
+
 namespace {
+
+using vservo::test::error_of;
+using vservo::test::model_of;
+using vservo::test::shipped;
 
 using vservo::Vec3;
 
-vservo::Model model_of(const std::string& scenario, const std::vector<std::string>& sets) {
-  return vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + scenario, sets)
-      .model;
-}
 
 std::vector<vservo::State> trace(const vservo::Model& m) {
   std::vector<vservo::State> rows;
@@ -27,14 +29,6 @@ std::vector<vservo::State> trace(const vservo::Model& m) {
   return rows;
 }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    vservo::scenario_from_text(yaml, "fixture.yaml");
-  } catch (const vservo::cfg::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

@@ -9,7 +9,13 @@
 #include "sim/fault_tolerance.hpp"
 #include "sim/simulation.hpp"
 
+#include "support.hpp"
+
 namespace {
+
+using vservo::test::error_of;
+using vservo::test::model_of;
+using vservo::test::shipped;
 
 using vservo::Vec3;
 
@@ -21,10 +27,6 @@ struct Row {
   vservo::Source src2;
 };
 
-vservo::Model model_of(const std::string& scenario, const std::vector<std::string>& sets = {}) {
-  return vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + scenario, sets)
-      .model;
-}
 
 std::vector<Row> trace(const vservo::Model& m, vservo::RunResult* result = nullptr) {
   std::vector<Row> rows;
@@ -36,14 +38,6 @@ std::vector<Row> trace(const vservo::Model& m, vservo::RunResult* result = nullp
   return rows;
 }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    vservo::scenario_from_text(yaml, "fixture.yaml");
-  } catch (const vservo::cfg::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // A short TRAJ3 on joint sensors with a joint-2 fault at 0.2 s.
 vservo::Model faulty(const std::string& mode, std::vector<std::string> extra = {}) {

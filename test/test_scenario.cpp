@@ -9,19 +9,16 @@
 
 #include "io/scenario.hpp"
 
+#include "support.hpp"
+
 namespace {
+
+using vservo::test::error_of;
+using vservo::test::model_of;
+using vservo::test::shipped;
 
 using vservo::cfg::ConfigError;
 
-// The message of the ConfigError that loading `yaml` throws ("" if it loads).
-std::string error_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
-  try {
-    vservo::scenario_from_text(yaml, "fixture.yaml", sets);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 struct TempDir {
   std::filesystem::path path;

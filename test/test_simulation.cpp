@@ -14,11 +14,14 @@
 #error "VSERVO_SOURCE_DIR must point at the repository"
 #endif
 
+#include "support.hpp"
+
 namespace {
 
-vservo::Scenario shipped(const std::string& name, const std::vector<std::string>& sets = {}) {
-  return vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + name, sets);
-}
+using vservo::test::error_of;
+using vservo::test::model_of;
+using vservo::test::shipped;
+
 
 std::vector<vservo::State> trace(const vservo::Model& m, long every) {
   std::vector<vservo::State> rows;

@@ -10,11 +10,14 @@
 #include "io/video.hpp"
 #include "sim/simulation.hpp"
 
+#include "support.hpp"
+
 namespace {
 
-vservo::Scenario shipped(const std::string& name, const std::vector<std::string>& sets = {}) {
-  return vservo::load_scenario(std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + name, sets);
-}
+using vservo::test::error_of;
+using vservo::test::model_of;
+using vservo::test::shipped;
+
 
 // The frames of a video, decoded by ffmpeg into 8-bit grey images of w x h.
 std::vector<std::vector<unsigned char>> decode(const std::string& file, int w, int h) {

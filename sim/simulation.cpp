@@ -20,7 +20,11 @@ void stage_reference(const Model& m, State& s) {
 
 void stage_sense(const Model& m, State& s) { read_sensors(m, s); }
 
-void stage_detect(const Model& m, State& s) { detect_and_switch(m, s); }
+void stage_detect(const Model& m, State& s) {
+  detect_and_switch(m, s);
+  // A recovery that starts now changes this step's reference already, not the next one's.
+  if (s.t_switch == s.t) recovered_reference(m, s);
+}
 
 void stage_robot(const Model& m, State& s) {
   const LinkLengthError& le = m.errors.link_length;

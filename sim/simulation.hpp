@@ -20,7 +20,7 @@ void stage_robot(const Model& m, State& s);
 void stage_measure(const Model& m, State& s);
 // (q, qd, t, rng_sensors) => q_sens, qd_sens, sens_valid
 void stage_sense(const Model& m, State& s);
-// (q_sens, q_img, t) => residual, detected, source, t_switch, ref_switch
+// (q_sens, q_img, t) => residual, detected, source, t_switch, ref_switch; ref at the switch
 void stage_detect(const Model& m, State& s);
 // (source, q_des_img, q_img, ref, q_sens, qd_sens, qd) => e, edot, tau_cmd, tau
 void stage_control(const Model& m, State& s);

@@ -254,3 +254,9 @@ TEST_CASE("switching a joint's source does not kick the differenced error rate",
   });
   CHECK(seen_switch);
 }
+
+TEST_CASE("an immediate stop takes effect in the step of the switch", "[faults]") {
+  const vservo::Model m = model_of("fig6_4_1.yaml", {"simulation.duration=2.6"});
+  for (const Row& r : trace(m))
+    if (r.t >= m.faults.recovery.time) REQUIRE(r.qd_des == Vec3::Zero());
+}

@@ -385,7 +385,29 @@ def new_figure(size, kind):
 
 
 def panel_title(ax, text):
-    ax.set_title(text, fontsize=10, loc="left")
+    # y fixed: matplotlib's automatic title position (which lifts a title above ticks on
+    # top or an offset label) measures every tick label once more at each draw, 15 % of the
+    # rendering time; these panels have neither, and the offset labels are checked below
+    ax.set_title(text, fontsize=10, loc="left", y=1.0)
+
+
+def restore_title_positions(fig):
+    """Give the automatic title position back to the panels whose y axis will show an
+    offset or multiplier label (it would sit under the left title): cheap to predict from
+    the tick locations, unlike the measurement matplotlib makes at every draw."""
+    for ax in fig.axes:
+        if getattr(ax, "name", "") == "3d":
+            continue
+        fmt = ax.yaxis.get_major_formatter()
+        if not hasattr(fmt, "get_offset"):
+            continue
+        try:
+            fmt.set_locs(ax.yaxis.get_majorticklocs())
+            shown = bool(fmt.get_offset())
+        except Exception:  # noqa: BLE001  (any doubt: let matplotlib place the title)
+            shown = True
+        if shown:
+            ax._autotitlepos = None  # matplotlib's own flag: None = automatic
 
 
 # Vertical time marks (--mark): one style a mark, in order; drawn above the data.
@@ -695,6 +717,7 @@ def save_all(figs_and_paths, fmt):
             except OSError as exc:
                 raise OutputError(f"{path}: cannot write: {exc.strerror or exc}")
             temps.append(tmp)
+            restore_title_positions(fig)
             try:
                 with os.fdopen(fd, "wb") as f:
                     fig.savefig(f, format=fmt, dpi=DPI)

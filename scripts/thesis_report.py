@@ -60,6 +60,10 @@ BASE_COLS = (["t"] + [f"{k}{j}" for k in ("e", "e_true", "tau", "qdd", "qd", "sa
              + [f"{c}{m}{d}" for m in "12" for c in "IJ" for d in ("", "_des")]
              + ["a1_true", "a2_true"])
 SPIKE_COLS = ["t"] + [f"{k}{j}" for k in ("e_true", "tau", "qdd") for j in (1, 2)]
+# a study variant's columns (the CSV has 72; reading fewer is faster); a column outside the
+# set makes the run be read again in full (Loaded.__getitem__), so the sets only save time
+LEAN_COLS = ["t"] + [f"{k}{j}" for k in ("e", "e_true", "tau", "qd") for j in (1, 2, 3)]
+COORD_VARIANTS = ("fig5_8__", "fig5_9__")  # variants measured on the image coordinates too
 PLOT_COLS = sorted(set(BASE_COLS + P.REQUIRED_FIG1 + P.REQUIRED_FIG2
                        + ["x_des", "y_des", "z_des"]
                        + [f"{k}{j}" for k in ("qd_des", "tau_dist") for j in (1, 2, 3)]))
@@ -76,6 +80,7 @@ class Loaded:
 
     def __init__(self, name, scenario, sets, path, columns):
         self.name, self.scenario, self.sets = name, scenario, sets
+        self.path, self.partial = path, columns is not None
         try:
             self.run = P.Run(path, columns)
         except P.InputError as exc:
@@ -93,6 +98,12 @@ class Loaded:
         self.traj = self.params["trajectory"]["type"]
 
     def __getitem__(self, col):
+        if not self.run.has(col) and self.partial:
+            try:  # read with a column subset that lacks this one: read every column
+                full = P.Run(self.path)
+            except P.InputError as exc:
+                raise ReportError(str(exc))
+            self.run.cols, self.partial = full.cols, False
         if not self.run.has(col):
             raise ReportError(f"{self.run.path}: missing column '{col}'")
         return self.run[col]
@@ -146,7 +157,8 @@ class Store:
         if columns is None:
             full = "output.log_every=1" in sets.split()
             main = "__" not in name or name.endswith("__zoom")  # __zoom runs are drawn
-            columns = PLOT_COLS if main else (SPIKE_COLS if full else BASE_COLS)
+            lean = BASE_COLS if name.startswith(COORD_VARIANTS) else LEAN_COLS
+            columns = PLOT_COLS if main else (SPIKE_COLS if full else lean)
         r = Loaded(name, scenario, sets, os.path.join(self.folder, name + ".csv"), columns)
         self.cache[name] = r
         return r
@@ -252,17 +264,28 @@ def rest_time(r, t0, joints=(1, 2, 3)):
     return float(r.t[idx[-1] + 1])
 
 
+RESTART_SPEED = 0.01  # rad/s, m/s: a burst of motion after a standstill this fast is a restart
+
+
 def restarts(r, t0):
     """Motion after the first standstill of every joint after t0: (number of bursts of
-    |qd| >= REST_SPEED, largest |qd1|, |qd2| in them)."""
+    |qd| >= REST_SPEED reaching RESTART_SPEED on some joint, largest |qd1|, |qd2| in
+    them). Bursts below RESTART_SPEED are the last of the settling, not restarts."""
     mv = moving(r) & (r.t >= t0)
     still = np.flatnonzero(~mv & (r.t >= t0))
     if still.size == 0:
         return 0, 0.0, 0.0
     later = mv & (np.arange(len(r.t)) > still[0])
-    if not later.any():
+    idx = np.flatnonzero(later)
+    if idx.size == 0:
         return 0, 0.0, 0.0
-    return events(later), max_abs(r, "qd1", later), max_abs(r, "qd2", later)
+    fast = np.zeros(r.t.shape, dtype=bool)
+    for part in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1):
+        if max(max_abs(r, f"qd{j}", part) for j in (1, 2, 3)) >= RESTART_SPEED:
+            fast[part] = True
+    if not fast.any():
+        return 0, 0.0, 0.0
+    return events(fast), max_abs(r, "qd1", fast), max_abs(r, "qd2", fast)
 
 
 def speed_before(r, t0, j):
@@ -1311,7 +1334,7 @@ class Report:
                   "max \\|qd1\\| / \\|qd2\\| after the switch",
                   f"peak \\|tau1\\| / \\|tau2\\| after t = {tr:g} s (every step); logged samples with \\|tau2\\| >= 1 kN m after the switch"]
             if key == "fig6_4_2":
-                qs.append("every joint first at rest / at rest for good (\\|qd\\| < 0.001); motion after the first standstill")
+                qs.append("every joint first at rest / at rest for good (\\|qd\\| < 0.001); restarts after the first standstill (\\|qd\\| >= 0.01)")
             for q, x, y in zip(qs, cells["reference"], cells["difference"]):
                 rows.append([label, q, x, y])
         self.add("study_edot_ch6", table(["figure", "quantity", "`reference` (scenarios)", "`difference`"], rows))

@@ -56,31 +56,14 @@ import sys
 import tempfile
 
 PROG = "plot_sweep.py"
-SYSTEM_PYTHON = "/usr/bin/python3"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mpl_env import ensure_matplotlib  # noqa: E402
 
-
-def _import_or_reexec():
-    """Import numpy and matplotlib; re-run under Debian's python3 if they are missing here."""
-    try:
-        import numpy  # noqa: F401
-        import matplotlib  # noqa: F401
-    except ImportError as exc:
-        here = os.path.realpath(sys.executable or "")
-        if (os.path.exists(SYSTEM_PYTHON) and here != os.path.realpath(SYSTEM_PYTHON)
-                and not os.environ.get("PLOT_SWEEP_REEXEC")):
-            os.environ["PLOT_SWEEP_REEXEC"] = "1"
-            os.execv(SYSTEM_PYTHON, [SYSTEM_PYTHON, os.path.abspath(__file__)] + sys.argv[1:])
-        sys.stderr.write(f"{PROG}: error: {exc.name or exc}: not importable; install Debian's "
-                         "python3-matplotlib and run with /usr/bin/python3\n")
-        sys.exit(2)
-
-
-_import_or_reexec()
+ensure_matplotlib(PROG, __file__)
 
 import numpy as np  # noqa: E402
-import matplotlib  # noqa: E402
+import matplotlib  # noqa: E402,F401
 
-matplotlib.use("Agg")
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402

@@ -43,7 +43,7 @@ const std::vector<Column> kColumns = {
     VS_JOINT_COLUMNS("fault", "1", "1", "1 while a sensor fault is active on the joint",
                      s.faulty[i] ? 1.0 : 0.0),
     VS_JOINT_COLUMNS("residual", "rad", "m", "|q_sens - q_img|, the fault detector's input",
-                     s.residual[i]),
+                     std::abs(s.q_sens[i] - s.q_img[i])),
     VS_COLUMN("frame_overhead", "1", "index of the overhead frame the measurement came from",
               static_cast<double>(s.frame_overhead)),
     VS_COLUMN("frame_side", "1", "index of the side frame the measurement came from",

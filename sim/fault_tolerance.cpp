@@ -117,11 +117,10 @@ void detect_and_switch(const Model& m, State& s) {
         if (fc.recovery.on_detection) start = true;
       }
     }
-  } else {
-    for (int i = 0; i < 3; ++i) s.residual[i] = std::abs(s.q_sens[i] - s.q_img[i]);
   }
+  if (policy == RecoveryPolicy::none || s.t_switch >= 0.0) return;
   if (!fc.recovery.on_detection && s.t >= fc.recovery.time) start = true;
-  if (!start || s.t_switch >= 0.0 || policy == RecoveryPolicy::none) return;
+  if (!start) return;
 
   s.t_switch = s.t;
   s.ref_switch = s.ref;

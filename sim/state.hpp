@@ -55,7 +55,7 @@ struct State {
   Rng rng_sensors;                 // sensor noise and dropout stream                  (sense)
   Source source[3] = {Source::camera, Source::camera, Source::camera};  // per joint   (detect)
   Source source_prev[3] = {Source::camera, Source::camera, Source::camera};  // (control)
-  Vec3 residual = Vec3::Zero();    // |q_sens - q_img|, rad, rad, m                    (detect)
+  Vec3 residual = Vec3::Zero();    // |q_sens - q_img| while detection is on, rad, rad, m (detect)
   int over[3] = {0, 0, 0};         // consecutive samples above the threshold          (detect)
   double detected[3] = {-1, -1, -1};  // s, when a fault was declared; -1: not       (detect)
   long false_alarms = 0;           // declarations on a joint without a fault (yet)    (detect)

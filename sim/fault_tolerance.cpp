@@ -23,7 +23,7 @@ bool fault_active(const Model& m, int i, double t) { return fault_on(m, i, t) !=
 
 void read_sensors(const Model& m, State& s) {
   const JointSensors& js = m.sensors;
-  if (m.faults.list.empty() && js.resolution.isZero(0.0) && js.noise.isZero(0.0)) {
+  if (s.sensors_exact) {
     s.q_sens = s.q;  // ideal, healthy sensors: nothing to draw or check
     s.qd_sens = s.qd;
     return;

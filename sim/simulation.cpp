@@ -101,7 +101,7 @@ void stage_control(const Model& m, State& s) {
 }
 
 void stage_dynamics(const Model& m, State& s) {
-  s.tau_dist = disturbance_at(m.errors.disturbance, s.t);
+  if (s.disturbed) s.tau_dist = disturbance_at(m.errors.disturbance, s.t);
   // cos q2, sin q2 of this pose come from the kinematics of stage_measure
   s.qdd = forward_dynamics(s.robot, s.origins.cos_q2, s.origins.sin_q2, s.qd, s.tau + s.tau_dist);
 }
@@ -125,6 +125,9 @@ State initial_state(const Model& m) {
   s.rng_image = Rng(m.seed, Stream::image_noise);
   s.rng_link = Rng(m.seed, Stream::link_length);
   s.rng_sensors = Rng(m.seed, Stream::sensors);
+  s.sensors_exact = m.faults.list.empty() && m.sensors.resolution.isZero(0.0) &&
+                    m.sensors.noise.isZero(0.0);
+  s.disturbed = !m.errors.disturbance.amplitude.isZero(0.0);
   for (int i = 0; i < 3; ++i) s.source[i] = s.source_prev[i] = m.sensors.source[i];
   return s;
 }

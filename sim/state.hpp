@@ -53,6 +53,8 @@ struct State {
   bool sens_valid[3] = {true, true, true};  // false: no answer this sample          (sense)
   bool faulty[3] = {false, false, false};   // a configured fault is active          (sense)
   Rng rng_sensors;                 // sensor noise and dropout stream                  (sense)
+  bool sensors_exact = true;       // ideal, no noise, no fault: readings are q (set at the start)
+  bool disturbed = false;          // a disturbance is configured (set at the start)
   Source source[3] = {Source::camera, Source::camera, Source::camera};  // per joint   (detect)
   Source source_prev[3] = {Source::camera, Source::camera, Source::camera};  // (control)
   Vec3 residual = Vec3::Zero();    // |q_sens - q_img| while detection is on, rad, rad, m (detect)

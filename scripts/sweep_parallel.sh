@@ -46,17 +46,11 @@
 set -uo pipefail
 
 PROG=sweep_parallel.sh
-die() { # die CODE MESSAGE
-  local code=$1; shift
-  printf '%s: error: %s\n' "$PROG" "$*" >&2
-  exit "$code"
-}
-usage() { sed -n '2,/^set -uo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; }
+. "$(dirname "${BASH_SOURCE[0]}")/sweep_shards.sh"
 say() { ((quiet)) || printf '%s\n' "$*"; }
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 shards="" slots="" threads="" hosts="" bin="$repo/build/vservo-sim" out="" resume=0 quiet=0
-need() { if [ $# -lt 2 ] || [ -z "$2" ]; then die 2 "$1 needs a value (see --help)"; fi; }
 while [ $# -gt 0 ]; do
   case $1 in
     -n|--shards) need "$@"; shards=$2; shift 2 ;;
@@ -74,45 +68,21 @@ while [ $# -gt 0 ]; do
 done
 sweep_args=("$@")
 
-is_count() { [[ $1 =~ ^[1-9][0-9]*$ ]]; }
-[ -n "$shards" ] || die 2 "-n N (number of shards) is required"
-is_count "$shards" || die 2 "-n '$shards': expected a whole number >= 1"
-[ -n "$out" ] || die 2 "-o DIR (output folder) is required"
+check_common
 [ -z "$slots" ] || is_count "$slots" || die 2 "-j '$slots': expected a whole number >= 1"
 [ -z "$threads" ] || is_count "$threads" || die 2 "-t '$threads': expected a whole number >= 1"
-[ ${#sweep_args[@]} -gt 0 ] || die 2 "no scenario: put the sweep arguments after -- (see --help)"
 command -v parallel >/dev/null || die 2 "GNU parallel is not installed (Debian: apt-get install parallel)"
 
 # The sweep arguments: --out and --shard belong to this script; --resume is ours too;
 # a --jobs there wins over -t.
-user_jobs=0
-args=()
-for a in "${sweep_args[@]}"; do
-  case $a in
-    -o|--out|--out=*|-o?*) die 2 "'$a' after --: the output is -o DIR of this script" ;;
-    --shard|--shard=*) die 2 "'$a' after --: the shards are set by -n" ;;
-    --resume) resume=1; continue ;;
-    -j|--jobs|--jobs=*|-j?*) user_jobs=1 ;;
-  esac
-  args+=("$a")
-done
+filter_sweep_args "set by -n"
 if ((user_jobs)) && [ -n "$threads" ]; then
   die 2 "-t and --jobs after -- both set the threads of a shard: give one"
 fi
 
-case $bin in /*) ;; *) bin="$PWD/$bin" ;; esac
-[ -x "$bin" ] || die 2 "$bin: no such executable (build it: cmake --build build, or pass --bin)"
 mkdir -p "$out" 2>/dev/null || die 1 "$out: cannot create the folder"
 out=$(cd "$out" && pwd)
-
-# Without --resume, do not let a previous run's shards be half reused.
-if ! ((resume)); then
-  for ((k = 1; k <= shards; k++)); do
-    if [ -e "$out/shard_$k/summary.csv" ] || [ -e "$out/shard_$k/summary.csv.partial" ]; then
-      die 2 "$out/shard_$k already holds a sweep: add --resume to continue it, or choose another -o"
-    fi
-  done
-fi
+check_bin_and_reuse  # a previous run's shards are not half reused without --resume
 
 if [ -n "$hosts" ]; then
   : "${slots:=1}"

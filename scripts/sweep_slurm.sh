@@ -46,17 +46,11 @@
 set -uo pipefail
 
 PROG=sweep_slurm.sh
-die() { # die CODE MESSAGE
-  local code=$1; shift
-  printf '%s: error: %s\n' "$PROG" "$*" >&2
-  exit "$code"
-}
-usage() { sed -n '2,/^set -uo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; }
+. "$(dirname "${BASH_SOURCE[0]}")/sweep_shards.sh"
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 shards="" out="" cpus=1 time_limit="" partition="" account="" mem="" max_running=""
 bin="$repo/build/vservo-sim" resume=0 dry=0 extra=()
-need() { if [ $# -lt 2 ] || [ -z "$2" ]; then die 2 "$1 needs a value (see --help)"; fi; }
 while [ $# -gt 0 ]; do
   case $1 in
     -n|--shards) need "$@"; shards=$2; shift 2 ;;
@@ -78,41 +72,19 @@ while [ $# -gt 0 ]; do
 done
 sweep_args=("$@")
 
-is_count() { [[ $1 =~ ^[1-9][0-9]*$ ]]; }
-[ -n "$shards" ] || die 2 "-n N (number of shards) is required"
-is_count "$shards" || die 2 "-n '$shards': expected a whole number >= 1"
-[ -n "$out" ] || die 2 "-o DIR (output folder) is required"
+check_common
 is_count "$cpus" || die 2 "-c '$cpus': expected a whole number >= 1"
 [ -z "$max_running" ] || is_count "$max_running" || die 2 "--max-running '$max_running': expected a whole number >= 1"
-[ ${#sweep_args[@]} -gt 0 ] || die 2 "no scenario: put the sweep arguments after -- (see --help)"
 for o in "${extra[@]}"; do
   [[ $o == -* ]] || die 2 "--sbatch-opt '$o': expected an sbatch option such as --qos=short"
   [[ $o == *$'\n'* ]] && die 2 "--sbatch-opt: no newlines"
 done
 
-user_jobs=0
-args=()
-for a in "${sweep_args[@]}"; do
-  case $a in
-    -o|--out|--out=*|-o?*) die 2 "'$a' after --: the output is -o DIR of this script" ;;
-    --shard|--shard=*) die 2 "'$a' after --: the shards are the array tasks (-n)" ;;
-    --resume) resume=1; continue ;;
-    -j|--jobs|--jobs=*|-j?*) user_jobs=1 ;;
-  esac
-  args+=("$a")
-done
+filter_sweep_args "the array tasks (-n)"
 
-case $bin in /*) ;; *) bin="$PWD/$bin" ;; esac
-[ -x "$bin" ] || die 2 "$bin: no such executable (build it: cmake --build build, or pass --bin)"
 case $out in /*) ;; *) out="$PWD/$out" ;; esac
 out=${out%/}
-if ! ((resume)); then
-  for ((k = 1; k <= shards; k++)); do
-    if [ -e "$out/shard_$k/summary.csv" ] || [ -e "$out/shard_$k/summary.csv.partial" ]; then
-      die 2 "$out/shard_$k already holds a sweep: add --resume to continue it, or choose another -o"
-    fi
-  done
-fi
+check_bin_and_reuse
 
 q() { printf '%q' "$1"; }
 name="vsweep-$(basename "$out")"

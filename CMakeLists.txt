@@ -40,7 +40,6 @@ add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_link_libraries(vservo_io PUBLIC vservo::sim vservo::vision nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE yaml-cpp vservo_warnings)
 

@@ -35,7 +35,8 @@ add_subdirectory(vision)
 # The boundary: scenario files in, CSV and JSON out.
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
-            io/sidecar.cpp io/sweep.cpp io/video.cpp)
+            io/sidecar.cpp io/sweep.cpp io/video.cpp
+            io/process.cpp io/metric_table.cpp)
 add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)

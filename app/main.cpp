@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/metric_table.hpp"
 #include "io/scenario.hpp"
 #include "io/sidecar.hpp"
 #include "io/sweep.hpp"
@@ -24,9 +26,41 @@
 
 namespace {
 
+// The exit codes (README, --help).
+constexpr int kExitCannotWrite = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
+constexpr int kExitModelFailure = 4;
 constexpr int kExitInterrupted = 130;
+constexpr const char* kExitCodes =
+    "Exit codes: 0 done; 1 cannot write an output (or another failure of the machine); "
+    "2 bad input (a scenario, a sweep file or the command line); 3 the simulation diverged "
+    "(the rows before are kept); 4 the modelled system failed at run time, e.g. a mark lost "
+    "from the image (the rows before are kept); 130 interrupted (nothing left behind).";
+
+// Errors are one line: a user's text never breaks it.
+std::string one_line(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "; ";
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", u);
+      out += esc;
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  return out;
+}
+
+int error(int code, std::string_view what) {
+  std::fprintf(stderr, "vservo-sim: error: %s\n", one_line(what).c_str());
+  return code;
+}
 
 // Ctrl-C / kill: stop at the next logged row; the temporary output files are removed.
 std::atomic<bool> g_interrupted{false};
@@ -49,7 +83,6 @@ void print_row(const char* label, const char* unit, const vservo::Vec3& v) {
 void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, double wall,
                    const std::string& csv, long rows) {
   const vservo::Model& m = sc.model;
-  const vservo::Metrics& mt = r.metrics;
   std::printf("%s (%s, seed %llu)\n", m.name.c_str(), sc.source.c_str(),
               static_cast<unsigned long long>(sc.model.seed));
   std::printf("  %ld steps of %g s (%s), %g s simulated; wall %.3f s, %.3g steps/s\n", r.steps,
@@ -57,25 +90,15 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
               static_cast<double>(r.steps) * m.sim.dt, wall,
               wall > 0 ? static_cast<double>(r.steps) / wall : 0.0);
   std::printf("  %-26s %12s %12s %12s\n", "", "joint 1", "joint 2", "joint 3");
-  print_row("max |e| (image)", "rad, rad, m", mt.max_abs_e);
-  print_row("RMS e (image)", "rad, rad, m", mt.rms_e());
-  print_row("max |e_true|", "rad, rad, m", mt.max_abs_e_true);
-  char label[64];
-  std::snprintf(label, sizeof label, "max |e_true|, t >= %g s", m.metrics.transient);
-  print_row(label, "rad, rad, m", mt.max_abs_e_true_after);
-  print_row("peak |tau|", "N m, N m, N", mt.max_abs_tau);
-  std::snprintf(label, sizeof label, "peak |tau|, t >= %g s", m.metrics.transient);
-  print_row(label, "N m, N m, N", mt.max_abs_tau_after);
-  std::snprintf(label, sizeof label, "settling time (band)");
-  print_row(label, "s (nan: not settled)", mt.settling_time());
-  if (m.limits.torque_enabled) print_row("time saturated", "s", mt.saturated_time());
+  using Shown = vservo::MetricColumn::Shown;
+  for (const vservo::MetricColumn& c : vservo::metric_columns()) {
+    if (c.shown == Shown::never || (c.shown == Shown::torque_limited && !m.limits.torque_enabled))
+      continue;
+    char label[64];
+    std::snprintf(label, sizeof label, c.label, m.metrics.transient);
+    print_row(label, c.unit, c.get(r));
+  }
   if (!csv.empty()) std::printf("  wrote %s (%ld rows) and its .json sidecar\n", csv.c_str(), rows);
-}
-
-std::string sidecar_path(const std::string& csv) {
-  std::filesystem::path p(csv);
-  p.replace_extension(".json");
-  return p.string();
 }
 
 struct ViewArgs {
@@ -104,12 +127,26 @@ std::vector<double> snapshot_times(const std::vector<std::string>& specs) {
 
 int cmd_run(const std::string& file, const std::vector<std::string>& sets,
             std::optional<std::string> out, bool quiet, const ViewArgs& view) {
+  using vservo::cfg::ConfigError;
   const vservo::Scenario sc = vservo::load_scenario(file, sets);
   std::string csv = out ? *out : sc.output.file;
   if (csv.empty()) csv = "runs/" + sc.model.name + ".csv";
+  const std::string side = vservo::sidecar_path(csv);
+  const auto same = [](const std::string& a, const std::string& b) {
+    return std::filesystem::path(a).lexically_normal() == std::filesystem::path(b).lexically_normal();
+  };
+  if (same(csv, side))
+    throw ConfigError((out ? "--out " : "output.file ") + csv +
+                      ": the trace would overwrite its own .json sidecar: give the trace another extension (.csv)");
   const std::vector<double> snaps = snapshot_times(view.snapshots);
-  if (!view.video.empty() && !(view.fps > 0))
-    throw vservo::cfg::ConfigError("--video-fps: expected a number > 0");
+  if (!view.video.empty() && !(view.fps > 0 && view.fps <= 1e6))
+    throw ConfigError("--video-fps: expected a number in (0, 1e6]");
+  if (!view.video.empty() && !vservo::video_extension_ok(view.video))
+    throw ConfigError("--video " + view.video + ": use a .mp4, .avi or .mkv file name");
+  if (!view.video.empty() && (same(view.video, csv) || same(view.video, side)))
+    throw ConfigError("--video " + view.video + ": the same file as the trace or its sidecar");
+  vservo::check_replaceable(csv);
+  vservo::check_replaceable(side);
 
   std::unique_ptr<vservo::RunViewer> viewer;
   if (!view.video.empty() || !snaps.empty()) {
@@ -122,16 +159,21 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
   std::signal(SIGTERM, on_signal);
   std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg is a write error, not a kill
   const auto t0 = std::chrono::steady_clock::now();
+  double last_row = 0;  // s
   const vservo::RunResult r =
       vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) {
         if (g_interrupted) throw Interrupted{};
+        last_row = s.t;
         writer.row(s);
         if (viewer) viewer->observe(s);
       });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writer.commit();
   if (viewer) viewer->finish();
-  vservo::write_sidecar(sidecar_path(csv), vservo::sidecar_json(sc, r, csv, writer.rows()));
+  vservo::publish_run(writer, vservo::sidecar_json(sc, r, csv, writer.rows()));
+  if (viewer)
+    for (double t : viewer->missed_snapshots())
+      std::fprintf(stderr, "vservo-sim: warning: --snapshot t=%g: after the run's last row (t = %g s): no still written\n",
+                   t, last_row);
   if (!quiet) {
     print_summary(sc, r, wall, csv, writer.rows());
     if (viewer && !view.video.empty())
@@ -139,10 +181,10 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
     if (viewer)
       for (const auto& s : viewer->stills()) std::printf("  wrote %s\n", s.c_str());
   }
-  if (r.diverged) {
+  if (r.diverged || r.failed) {
     std::fprintf(stderr, "vservo-sim: %s: %s; %s keeps the %ld rows before it\n", file.c_str(),
-                 r.message.c_str(), csv.c_str(), writer.rows());
-    return kExitDiverged;
+                 one_line(r.message).c_str(), csv.c_str(), writer.rows());
+    return r.diverged ? kExitDiverged : kExitModelFailure;
   }
   return 0;
 }
@@ -151,12 +193,19 @@ struct SweepArgs {
   std::string file;
   std::vector<std::string> grids, ranges, sets;
   long seeds = 0;  // 0: from the sweep file, else 1
-  int jobs = 0;
+  long jobs = 0;
   std::string out, shard;
   bool keep_traces = false, resume = false, quiet = false, dry_run = false;
 };
 
-int cmd_sweep(const SweepArgs& a) {
+int cmd_sweep(const SweepArgs& a, bool seeds_given) {
+  using vservo::cfg::ConfigError;
+  if (seeds_given && a.seeds < 1)
+    throw ConfigError("--seeds " + std::to_string(a.seeds) + ": expected a whole number >= 1");
+  constexpr long kMaxJobs = 4096;
+  if (a.jobs < 0 || a.jobs > kMaxJobs)
+    throw ConfigError("--jobs " + std::to_string(a.jobs) + ": expected 0 (all cores) to " +
+                      std::to_string(kMaxJobs));
   vservo::SweepSpec spec;
   if (vservo::is_sweep_file(a.file)) {
     spec = vservo::load_sweep_file(a.file);
@@ -201,7 +250,7 @@ int cmd_sweep(const SweepArgs& a) {
     }
   };
   const vservo::SweepOutcome o =
-      vservo::run_sweep(sweep, dir, a.jobs, a.resume, &g_interrupted, progress);
+      vservo::run_sweep(sweep, dir, static_cast<int>(a.jobs), a.resume, &g_interrupted, progress);
   const long shard_runs = static_cast<long>(sweep.runs().size());
   if (!a.quiet) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -211,7 +260,7 @@ int cmd_sweep(const SweepArgs& a) {
     std::printf("  wall %.2f s, %.1f runs/s, %.3g steps/s (%d jobs on %u cores)\n", o.wall,
                 o.wall > 0 ? static_cast<double>(o.ran) / o.wall : 0.0,
                 o.wall > 0 ? static_cast<double>(o.steps) / o.wall : 0.0,
-                a.jobs > 0 ? a.jobs : static_cast<int>(cores), cores);
+                a.jobs > 0 ? static_cast<int>(a.jobs) : static_cast<int>(cores), cores);
     if (o.ran + o.skipped == shard_runs)
       std::printf("  wrote %s/summary.csv, manifest.json, timing.csv\n", dir.c_str());
   }
@@ -235,6 +284,11 @@ int cmd_columns() {
   return 0;
 }
 
+int cmd_config(const std::string& file, const std::vector<std::string>& sets) {
+  std::fputs(vservo::resolved_yaml(vservo::load_scenario(file, sets)).c_str(), stdout);
+  return 0;
+}
+
 int cmd_validate(const std::string& file, const std::vector<std::string>& sets) {
   const vservo::Scenario sc = vservo::load_scenario(file, sets);
   std::printf("%s: ok (%s, %ld steps)\n", file.c_str(), sc.model.name.c_str(),
@@ -246,6 +300,7 @@ int cmd_validate(const std::string& file, const std::vector<std::string>& sets) 
 
 int main(int argc, char** argv) {
   CLI::App app{"vservo-sim: simulator for vision-based robot control"};
+  app.footer(kExitCodes);
   app.set_version_flag("--version", std::string("vservo-sim ") + vservo::kVersion);
   app.require_subcommand(1);
 
@@ -273,6 +328,12 @@ int main(int argc, char** argv) {
 
   CLI::App* columns = app.add_subcommand("columns", "List the CSV columns with their units");
 
+  CLI::App* config = app.add_subcommand(
+      "config", "Print the scenario as run: every key resolved (YAML; runs to the same bytes)");
+  config->add_option("scenario", file, "Scenario YAML file")->required();
+  config->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+
   SweepArgs sw;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "Run a scenario over a grid of parameters and seeds, in parallel");
@@ -281,11 +342,9 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   sweep->add_option("--range", sw.ranges, "Axis key.path=start:stop:step (repeatable)")
       ->allow_extra_args(false);
-  sweep->add_option("--seeds", sw.seeds,
-                    "Seeds per grid point (default: the sweep file's `seeds`, else 1)")
-      ->check(CLI::PositiveNumber);
-  sweep->add_option("-j,--jobs", sw.jobs, "Parallel runs (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  CLI::Option* seeds_opt = sweep->add_option(
+      "--seeds", sw.seeds, "Seeds per grid point (default: the sweep file's `seeds`, else 1)");
+  sweep->add_option("-j,--jobs", sw.jobs, "Parallel runs (default: all cores)");
   sweep->add_option("-o,--out", sw.out, "Output folder (default runs/sweep_NAME)");
   sweep->add_option("--set", sw.sets, "Override a scenario key for every run (repeatable)")
       ->allow_extra_args(false);
@@ -301,23 +360,34 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", merge_dirs, "Shard output folders")->required();
   merge->add_option("-o,--out", merge_out, "Merged output folder")->required();
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    return error(kExitBadInput, std::string(e.what()) + " (see vservo-sim --help)");
+  }
 
+  // Every failure ends here as one line and its exit code.
   try {
     if (*run)
       return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet, view);
     if (*columns) return cmd_columns();
-    if (*sweep) return cmd_sweep(sw);
+    if (*config) return cmd_config(file, sets);
+    if (*sweep) return cmd_sweep(sw, seeds_opt->count() > 0);
     if (*merge) return cmd_merge(merge_dirs, merge_out);
     return cmd_validate(file, sets);
   } catch (const Interrupted&) {
     std::fprintf(stderr, "vservo-sim: interrupted; nothing written\n");
     return kExitInterrupted;
   } catch (const vservo::cfg::ConfigError& e) {
-    std::fprintf(stderr, "vservo-sim: error: %s\n", e.what());
-    return kExitBadInput;
+    return error(kExitBadInput, e.what());
+  } catch (const vservo::OutputError& e) {
+    return error(kExitCannotWrite, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    return error(kExitCannotWrite, e.path1().string() + ": cannot write (" + e.code().message() + ")");
+  } catch (const std::bad_alloc&) {
+    return error(kExitCannotWrite, "out of memory");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "vservo-sim: error: %s\n", e.what());
-    return 1;
+    return error(kExitCannotWrite, std::string("internal error: ") + e.what());
   }
 }

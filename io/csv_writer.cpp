@@ -113,9 +113,14 @@ void CsvWriter::flush() {
   buf_.clear();
 }
 
-void CsvWriter::commit() {
+void CsvWriter::finish() {
   flush();
-  file_.commit();
+  file_.prepare();
+}
+
+void CsvWriter::commit() {
+  finish();
+  file_.publish();
 }
 
 }  // namespace vservo

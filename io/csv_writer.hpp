@@ -24,8 +24,10 @@ class CsvWriter {
  public:
   explicit CsvWriter(const std::string& path);  // header written at once, file still temporary
   void row(const State& s);
-  void commit();  // flush and rename to the final name
+  void finish();  // flush to disk; still under the temporary name
+  void commit();  // finish and rename to the final name
   long rows() const { return rows_; }
+  AtomicFile& file() { return file_; }
 
  private:
   void flush();

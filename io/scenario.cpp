@@ -1,7 +1,13 @@
 #include "io/scenario.hpp"
 
+#include <yaml-cpp/yaml.h>
+
+#include "sim/simulation.hpp"
 #include "vision/render.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -36,10 +42,15 @@ struct Range {
 constexpr Range kAny{};
 constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true};
 constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false};
+constexpr long kMaxExactInteger = 1L << 53;
+// Pixel sizes from 1 nm to 1 m per pixel keep every image coordinate of a reachable point far
+// inside the range where rounding through a 64-bit integer is exact.
+constexpr Range kPixelSize{1e-9, 1.0};
+constexpr Range kImageCentre{-1e9, 1e9};
 
 std::string show(const Node& n) {
   switch (n.kind) {
-    case Kind::scalar: return "'" + n.scalar + "'";
+    case Kind::scalar: return cfg::quote(n.scalar);
     case Kind::sequence: return "a list";
     case Kind::map: return "a map";
     default: return "nothing";
@@ -74,14 +85,37 @@ class Reader {
     return v;
   }
 
-  long integer(const char* key, long def, long lo) {
+  // A whole number in [lo, hi] (hi at most 2^53: every such integer is exact as a double).
+  long integer(const char* key, long def, long lo, long hi = kMaxExactInteger) {
     const Node* n = lookup(key);
     long v = def;
+    if (n) v = to_integer(*n, sub(key), lo, hi);
+    out_[key] = v;
+    return v;
+  }
+
+  // A number that may be absent (recorded as null): `def` stands for "absent".
+  double optional_number(const char* key, double def, Range r) {
+    const Node* n = lookup(key);
+    if (!n) {
+      out_[key] = nullptr;
+      return def;
+    }
+    const double v = to_number(*n, sub(key), r);
+    out_[key] = v;
+    return v;
+  }
+
+  // A list of N whole numbers in [lo, hi].
+  template <int N>
+  std::array<long, N> integers(const char* key, const std::array<long, N>& def, long lo, long hi) {
+    const Node* n = lookup(key);
+    std::array<long, N> v = def;
     if (n) {
-      const double d = to_number(*n, sub(key), Range{static_cast<double>(lo)});
-      if (d != std::floor(d) || std::abs(d) > 9e15)
-        cfg::fail(*n, sub(key), "expected a whole number, got " + show(*n));
-      v = static_cast<long>(d);
+      expect_list(*n, key, N);
+      for (int i = 0; i < N; ++i)
+        v[static_cast<std::size_t>(i)] = to_integer(n->seq[static_cast<std::size_t>(i)],
+                                                    sub(key) + "[" + std::to_string(i) + "]", lo, hi);
     }
     out_[key] = v;
     return v;
@@ -93,11 +127,7 @@ class Reader {
     const Node* n = lookup(key);
     Eigen::Matrix<double, N, 1> v = def;
     if (n) {
-      if (n->kind != Kind::sequence || n->seq.size() != static_cast<std::size_t>(N))
-        cfg::fail(*n, sub(key), "expected a list of " + std::to_string(N) + " numbers, got " +
-                                    (n->kind == Kind::sequence
-                                         ? "a list of " + std::to_string(n->seq.size())
-                                         : show(*n)));
+      expect_list(*n, key, N);
       for (int i = 0; i < N; ++i)
         v[i] = to_number(n->seq[static_cast<std::size_t>(i)],
                          sub(key) + "[" + std::to_string(i) + "]", r);
@@ -208,7 +238,9 @@ class Reader {
       if (seen_.count(key)) continue;
       std::string best;
       std::size_t best_d = std::numeric_limits<std::size_t>::max();
+      constexpr std::size_t kLongestSuggested = 64;  // longer keys are no typo of ours
       for (const auto& s : seen_) {
+        if (key.size() > kLongestSuggested) break;
         const std::size_t d = cfg::edit_distance(key, s);
         if (d < best_d) best_d = d, best = s;
       }
@@ -221,7 +253,7 @@ class Reader {
         for (const auto& s : seen_) valid += (valid.empty() ? "" : ", ") + s;
         msg += " (valid here: " + valid + ")";
       }
-      cfg::fail(value, sub(key.c_str()), msg);
+      cfg::fail(value, sub(cfg::printable(key).c_str()), msg);
     }
   }
 
@@ -236,6 +268,22 @@ class Reader {
     seen_.insert(key);
     const Node* n = node_ ? node_->find(key) : nullptr;
     return n && n->kind == Kind::null ? nullptr : n;
+  }
+
+  void expect_list(const Node& n, const char* key, int size) const {
+    if (n.kind != Kind::sequence || n.seq.size() != static_cast<std::size_t>(size))
+      cfg::fail(n, sub(key), "expected a list of " + std::to_string(size) + " numbers, got " +
+                                 (n.kind == Kind::sequence ? "a list of " + std::to_string(n.seq.size())
+                                                           : show(n)));
+  }
+
+  static long to_integer(const Node& n, const std::string& path, long lo, long hi) {
+    const double d = to_number(n, path, kAny);
+    if (d != std::floor(d)) cfg::fail(n, path, "expected a whole number, got " + show(n));
+    if (d < static_cast<double>(lo) || d > static_cast<double>(hi))
+      cfg::fail(n, path, "expected a whole number in [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "], got " + n.scalar);
+    return static_cast<long>(d);
   }
 
   static double to_number(const Node& n, const std::string& path, Range r) {
@@ -276,12 +324,9 @@ Robot read_robot(Reader r) {
 }
 
 CameraTiming read_timing(Reader& c, CameraTiming t) {
-  t.frame_rate = c.number("frame_rate", t.frame_rate, kPositive);  // absent: every step
-  t.latency = static_cast<int>(c.integer("latency", t.latency, 0));
-  if (t.latency > CameraTiming::kMaxLatency)
-    cfg::fail(*c.node("latency"), c.sub("latency"),
-              "expected at most " + std::to_string(CameraTiming::kMaxLatency) + " frames, got " +
-                  std::to_string(t.latency));
+  constexpr Range kFrameRate{0.0, 1e9, true};  // Hz
+  t.frame_rate = c.optional_number("frame_rate", t.frame_rate, kFrameRate);  // absent: every step
+  t.latency = static_cast<int>(c.integer("latency", t.latency, 0, CameraTiming::kMaxLatency));
   return t;
 }
 
@@ -294,8 +339,9 @@ struct RenderChoice {
 
 vision::RenderConfig read_render(Reader r) {
   vision::RenderConfig c;
-  const Vec2 ov = r.vector<2>("overhead_size", Vec2(c.overhead_width, c.overhead_height), kPositive);
-  const Vec2 sd = r.vector<2>("side_size", Vec2(c.side_width, c.side_height), kPositive);
+  const auto ov = r.integers<2>("overhead_size", {c.overhead_width, c.overhead_height}, 1,
+                                 vision::kMaxImageSide);
+  const auto sd = r.integers<2>("side_size", {c.side_width, c.side_height}, 1, vision::kMaxImageSide);
   c.overhead_width = static_cast<int>(ov[0]);
   c.overhead_height = static_cast<int>(ov[1]);
   c.side_width = static_cast<int>(sd[0]);
@@ -319,8 +365,8 @@ Cameras read_cameras(Reader r, RenderChoice& render) {
   {
     Reader c = r.section("overhead");
     OverheadCamera& o = cams.overhead;
-    o.pixel_size = c.number("pixel_size", o.pixel_size, kPositive);
-    const Vec2 centre = c.vector<2>("center", Vec2(o.I0, o.J0));
+    o.pixel_size = c.number("pixel_size", o.pixel_size, kPixelSize);
+    const Vec2 centre = c.vector<2>("center", Vec2(o.I0, o.J0), kImageCentre);
     o.I0 = centre[0];
     o.J0 = centre[1];
     o.rounding = c.choice("rounding", o.rounding, kRounding);
@@ -330,8 +376,8 @@ Cameras read_cameras(Reader r, RenderChoice& render) {
   {
     Reader c = r.section("side");
     SideCamera& s = cams.side;
-    s.pixel_size = c.number("pixel_size", s.pixel_size, kPositive);
-    s.K0 = c.number("center", s.K0);
+    s.pixel_size = c.number("pixel_size", s.pixel_size, kPixelSize);
+    s.K0 = c.number("center", s.K0, kImageCentre);
     s.rounding = c.choice("rounding", s.rounding, kRounding);
     s.timing = read_timing(c, s.timing);
     c.finish();
@@ -454,8 +500,7 @@ void read_fault_tolerance(Reader& top, Model& m) {
   }
   for (Reader& r : top.items("faults")) {
     Fault f;
-    const long joint = r.integer("joint", 2, 1);
-    if (joint > 3) cfg::fail(*r.node("joint"), r.sub("joint"), "expected a joint 1, 2 or 3, got " + std::to_string(joint));
+    const long joint = r.integer("joint", 2, 1, 3);
     f.joint = static_cast<int>(joint - 1);
     f.time = r.number("time", f.time, kNonNegative);
     f.mode = r.choice("mode", f.mode,
@@ -485,7 +530,8 @@ void read_fault_tolerance(Reader& top, Model& m) {
     Detection& d = m.faults.detection;
     d.enabled = r.boolean("enabled", d.enabled);
     d.threshold = r.vector<3>("threshold", d.threshold, kNonNegative);
-    d.samples = static_cast<int>(r.integer("samples", d.samples, 1));
+    constexpr long kMaxSamples = 1000000;
+    d.samples = static_cast<int>(r.integer("samples", d.samples, 1, kMaxSamples));
     r.finish();
     if (m.faults.recovery.on_detection && !d.enabled)
       cfg::fail(*top.node("recovery"), "recovery.trigger",
@@ -498,6 +544,15 @@ Simulation read_simulation(Reader r) {
   s.dt = r.number("step", s.dt, kPositive);
   s.duration = r.number("duration", s.duration, kPositive);
   if (s.dt > s.duration) cfg::fail(*r.node("step"), r.sub("step"), "longer than simulation.duration");
+  // In double first: duration / step may be past any integer.
+  const double steps = std::round(s.duration / s.dt);
+  if (!(steps <= static_cast<double>(kMaxSteps))) {
+    std::ostringstream os;
+    os << "duration / step is " << steps << " steps, more than the " << static_cast<double>(kMaxSteps)
+       << " a run may take";
+    const char* key = r.has("step") ? "step" : "duration";
+    cfg::fail(r.node(key) ? *r.node(key) : r.anchor(), r.sub(key), os.str());
+  }
   s.integrator = r.choice("integrator", s.integrator,
                           {{"semi_implicit_euler", Integrator::semi_implicit_euler},
                            {"explicit_euler", Integrator::explicit_euler},
@@ -515,6 +570,16 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   Reader top(&root, root, "", sc.resolved);
   const std::string stem = std::filesystem::path(source).stem().string();
   sc.model.name = top.text("name", stem.empty() ? "scenario" : stem);
+  // The name makes file names (runs/NAME.csv, stills): one plain file name, nothing that
+  // leaves the folder or that a shell or a CSV reader would take apart.
+  const bool plain = !sc.model.name.empty() && sc.model.name.size() <= 128 && sc.model.name[0] != '.' &&
+                     std::all_of(sc.model.name.begin(), sc.model.name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+                     });
+  if (!plain)
+    cfg::fail(top.node("name") ? *top.node("name") : root, "name",
+              "expected a file name of letters, digits, '_', '-' and '.' (not first), up to 128, got " +
+                  cfg::quote(sc.model.name));
   top.text("description", "");
   sc.model.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
   sc.model.robot = read_robot(top.section("robot"));
@@ -542,7 +607,7 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   {
     Reader out = top.section("output");
     sc.output.file = out.text("file", "");
-    sc.output.log_every = out.integer("log_every", sc.output.log_every, 1);
+    sc.output.log_every = out.integer("log_every", sc.output.log_every, 1, kMaxSteps);
     out.finish();
   }
   {
@@ -558,6 +623,14 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   cfg::Node root = cfg::load_file(file);
+  // A run's sidecar runs again: its `parameters` block is the resolved scenario.
+  const Node* program = root.find("program");
+  if (program && program->kind == Kind::scalar && program->scalar == "vservo-sim") {
+    const Node* params = root.find("parameters");
+    if (!params || params->kind != Kind::map)
+      cfg::fail(root, "parameters", "a vservo-sim sidecar without its parameters block");
+    root = cfg::Node(*params);
+  }
   for (const auto& o : overrides) cfg::apply_override(root, o);
   return decode_scenario(root, file.string());
 }
@@ -569,6 +642,31 @@ Scenario scenario_from_text(const std::string& yaml, const std::string& origin,
   if (root.kind != Kind::map) cfg::fail(root, "", "a scenario must be a map of keys");
   for (const auto& o : overrides) cfg::apply_override(root, o);
   return decode_scenario(root, origin);
+}
+
+namespace {
+// JSON values as YAML nodes; numbers keep their shortest round-trip text.
+YAML::Node to_yaml(const nlohmann::json& j) {
+  YAML::Node n;
+  if (j.is_object()) {
+    n = YAML::Node(YAML::NodeType::Map);
+    for (const auto& [k, v] : j.items()) n[k] = to_yaml(v);
+  } else if (j.is_array()) {
+    n = YAML::Node(YAML::NodeType::Sequence);
+    for (const auto& v : j) n.push_back(to_yaml(v));
+  } else if (j.is_string()) {
+    n = j.get<std::string>();
+  } else if (!j.is_null()) {
+    n = j.dump();
+  }
+  return n;
+}
+}  // namespace
+
+std::string resolved_yaml(const Scenario& sc) {
+  YAML::Emitter out;
+  out << YAML::BeginDoc << to_yaml(sc.resolved);
+  return std::string("# ") + sc.source + ", every key resolved (vservo-sim config)\n" + out.c_str() + "\n";
 }
 
 }  // namespace vservo

@@ -34,6 +34,10 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source);
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
 
+// The scenario as run, every key resolved (defaults included), as a YAML text: run, it gives
+// the same bytes as the scenario it came from.
+std::string resolved_yaml(const Scenario& sc);
+
 // The same from a YAML text (tests, fixtures).
 Scenario scenario_from_text(const std::string& yaml, const std::string& origin,
                             const std::vector<std::string>& overrides = {});

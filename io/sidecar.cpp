@@ -5,6 +5,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/metric_table.hpp"
 #include "io/version.hpp"
 
 namespace vservo {
@@ -19,23 +20,17 @@ nlohmann::json arr(const Vec3& v) {
 
 nlohmann::json metrics_json(const RunResult& r) {
   const Metrics& m = r.metrics;
-  return {
+  nlohmann::json j = {
       {"steps", r.steps},
       {"diverged", r.diverged},
-      {"divergence", r.message},
-      {"max_abs_e", arr(m.max_abs_e)},
-      {"rms_e", arr(m.rms_e())},
-      {"max_abs_e_true", arr(m.max_abs_e_true)},
-      {"max_abs_e_true_after_transient", arr(m.max_abs_e_true_after)},
-      {"peak_abs_tau", arr(m.max_abs_tau)},
-      {"peak_abs_tau_after_transient", arr(m.max_abs_tau_after)},
-      {"settling_time", arr(m.settling_time())},
-      {"saturated_time", arr(m.saturated_time())},
-      {"fault_detected_at", arr(m.detected.unaryExpr([](double v) {
-         return v < 0 ? std::numeric_limits<double>::quiet_NaN() : v; }))},
+      {"failed", r.failed},
+      {"divergence", r.diverged ? r.message : std::string()},
+      {"failure", r.failed ? r.message : std::string()},
       {"false_alarms", m.false_alarms},
       {"recovery_started_at", m.t_switch < 0 ? nlohmann::json(nullptr) : nlohmann::json(m.t_switch)},
   };
+  for (const MetricColumn& c : metric_columns()) j[c.name] = arr(c.get(r));
+  return j;
 }
 
 nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::string& csv_path,
@@ -57,11 +52,29 @@ nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::s
   };
 }
 
+namespace {
+std::string dump(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+}  // namespace
+
 void write_sidecar(const std::string& path, const nlohmann::json& j) {
   AtomicFile f(path);
-  f.write(j.dump(2));
-  f.write("\n");
+  f.write(dump(j));
   f.commit();
+}
+
+std::string sidecar_path(const std::string& csv) {
+  std::filesystem::path p(csv);
+  p.replace_extension(".json");
+  return p.string();
+}
+
+void publish_run(CsvWriter& csv, const nlohmann::json& sidecar) {
+  AtomicFile side(sidecar_path(csv.file().path().string()));
+  side.write(dump(sidecar));
+  csv.finish();
+  publish_together(side, csv.file());
 }
 
 }  // namespace vservo

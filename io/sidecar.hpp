@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "io/csv_writer.hpp"
 #include "io/scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -19,5 +20,11 @@ nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::s
 
 // Written atomically to `path`.
 void write_sidecar(const std::string& path, const nlohmann::json& j);
+
+// The sidecar beside a trace: FILE.json for FILE.csv (or FILE).
+std::string sidecar_path(const std::string& csv);
+
+// Finishes the trace, writes its sidecar, and publishes the two together (or neither).
+void publish_run(CsvWriter& csv, const nlohmann::json& sidecar);
 
 }  // namespace vservo

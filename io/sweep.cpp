@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -18,6 +19,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/metric_table.hpp"
 #include "io/sidecar.hpp"
 #include "io/version.hpp"
 #include "sim/random.hpp"
@@ -70,31 +72,19 @@ std::vector<std::string> range_values(double start, double stop, double step,
   return out;
 }
 
-// Summary metric columns: name prefix and the per-joint values of a run.
-struct MetricColumn {
-  const char* name;
-  Vec3 (*get)(const RunResult&);
-};
-const MetricColumn kMetricColumns[] = {
-    {"max_abs_e", [](const RunResult& r) { return r.metrics.max_abs_e; }},
-    {"rms_e", [](const RunResult& r) { return r.metrics.rms_e(); }},
-    {"max_abs_e_true", [](const RunResult& r) { return r.metrics.max_abs_e_true; }},
-    {"max_abs_e_true_after", [](const RunResult& r) { return r.metrics.max_abs_e_true_after; }},
-    {"settling_time", [](const RunResult& r) { return r.metrics.settling_time(); }},
-    {"peak_abs_tau", [](const RunResult& r) { return r.metrics.max_abs_tau; }},
-    {"peak_abs_tau_after", [](const RunResult& r) { return r.metrics.max_abs_tau_after; }},
-    {"saturated_time", [](const RunResult& r) { return r.metrics.saturated_time(); }},
-    {"fault_detected_at", [](const RunResult& r) {
-       return Vec3(r.metrics.detected.unaryExpr(
-           [](double v) { return v < 0 ? std::numeric_limits<double>::quiet_NaN() : v; }));
-     }},
-};
-
+// RFC 4180: a field holding a comma, a quote or a line break is quoted, its quotes doubled.
 std::string csv_line(const std::vector<std::string>& fields) {
   std::string s;
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (i) s += ',';
-    s += fields[i];
+    const std::string& f = fields[i];
+    if (f.find_first_of(",\"\r\n") == std::string::npos) {
+      s += f;
+      continue;
+    }
+    s += '"';
+    for (char c : f) s += c == '"' ? std::string("\"\"") : std::string(1, c);
+    s += '"';
   }
   s += '\n';
   return s;
@@ -105,12 +95,13 @@ std::string summary_row(const SweepRun& run, const RunResult& r) {
   f.push_back(std::to_string(run.index));
   for (const auto& v : run.values) f.push_back(v);
   f.push_back(std::to_string(run.seed));
-  for (const auto& c : kMetricColumns) {
+  for (const auto& c : metric_columns()) {
     const Vec3 v = c.get(r);
     for (int i = 0; i < 3; ++i) f.push_back(std::isfinite(v[i]) ? number_text(v[i]) : "nan");
   }
   f.push_back(std::to_string(r.metrics.false_alarms));
   f.push_back(r.diverged ? "1" : "0");
+  f.push_back(r.failed ? "1" : "0");
   f.push_back(std::to_string(r.steps));
   return csv_line(f);
 }
@@ -134,9 +125,18 @@ nlohmann::json manifest_json(const Sweep& sw) {
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
+  if (!in) bad(p.string(), "cannot open file");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A sweep folder's manifest.json, as this program wrote it.
+nlohmann::json parse_manifest(const std::filesystem::path& p) {
+  nlohmann::json m = nlohmann::json::parse(cfg::read_input_file(p), nullptr, false);
+  if (m.is_discarded() || !m.is_object() || m.value("program", "") != "vservo-sim")
+    bad(p.string(), "not a vservo-sim sweep manifest (damaged or foreign): cannot use this folder");
+  return m;
 }
 
 // Complete lines of a journal or summary (a trailing line without '\n' was cut by a kill).
@@ -152,8 +152,14 @@ std::vector<std::string> complete_lines(const std::string& text) {
   return lines;
 }
 
-long run_id_of(const std::string& line) {
-  return std::stol(line.substr(0, line.find(',')));
+// The run index that starts a summary row; `where` names the file and row for the error.
+long run_id_of(const std::string& line, const std::string& where) {
+  long id = -1;
+  const char* end = line.data() + line.find(',');
+  const auto [p, ec] = std::from_chars(line.data(), end, id);
+  if (line.find(',') == std::string::npos || ec != std::errc() || p != end || id < 0)
+    bad(where, "not a summary row (its first field is no run index): the file is damaged");
+  return id;
 }
 
 // Writes header + rows sorted by run id, atomically.
@@ -245,14 +251,13 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
 }
 
 bool is_sweep_file(const std::filesystem::path& file) {
-  const cfg::Node root = cfg::parse_text(read_text(file), file.string());
+  const cfg::Node root = cfg::parse_text(cfg::read_input_file(file), file.string());
   return root.kind == cfg::Node::Kind::map &&
          (root.find("axes") != nullptr || root.find("scenario") != nullptr);
 }
 
 SweepSpec load_sweep_file(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) bad(file.string(), "cannot open file");
-  const cfg::Node root = cfg::parse_text(read_text(file), file.string());
+  const cfg::Node root = cfg::parse_text(cfg::read_input_file(file), file.string());
   SweepSpec sp;
   const auto need = [&](const cfg::Node& n, const std::string& path, cfg::Node::Kind k,
                         const char* what) {
@@ -332,6 +337,8 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
   for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
     const SweepAxis& a = spec_.axes[i];
     if (a.values.empty()) bad(a.flag, "empty axis");
+    for (const auto& v : a.values)
+      if (v.find_first_of("\r\n") != std::string::npos) bad(a.flag, "a value holds a line break");
     for (std::size_t j = 0; j < i; ++j)
       if (spec_.axes[j].key == a.key) bad(a.flag, "'" + a.key + "' is already an axis (" + spec_.axes[j].flag + ")");
   }
@@ -370,10 +377,11 @@ std::vector<std::string> Sweep::header() const {
   std::vector<std::string> h{"run"};
   for (const auto& a : spec_.axes) h.push_back(a.key);
   h.push_back("seed");
-  for (const auto& c : kMetricColumns)
+  for (const auto& c : metric_columns())
     for (int i = 1; i <= 3; ++i) h.push_back(std::string(c.name) + std::to_string(i));
   h.push_back("false_alarms");
   h.push_back("diverged");
+  h.push_back("failed");
   h.push_back("steps");
   return h;
 }
@@ -396,11 +404,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
     bad(dir.string(), "already holds a sweep: add --resume to continue it, or choose another --out");
   if (existing) {
     nlohmann::json old;
-    try {
-      old = nlohmann::json::parse(read_text(manifest));
-    } catch (const std::exception&) {
-      bad((dir / "manifest.json").string(), "unreadable: cannot resume this folder");
-    }
+    old = parse_manifest(manifest);
     // The same sweep: everything but how the scenario's path was spelled.
     nlohmann::json a = old, b = man;
     a.erase("scenario");
@@ -419,7 +423,8 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
     const auto lines = complete_lines(read_text(p));
     if (lines.empty()) return;
     if (lines[0] != head) bad(p.string(), "header differs from this sweep's: cannot resume");
-    for (std::size_t i = 1; i < lines.size(); ++i) into.emplace(run_id_of(lines[i]), lines[i]);
+    for (std::size_t i = 1; i < lines.size(); ++i)
+      into.emplace(run_id_of(lines[i], p.string() + ":" + std::to_string(i + 1)), lines[i]);
   };
   load_rows(fs::exists(summary) ? summary : journal, header, done);
   load_rows(fs::exists(timing) ? timing : timing_journal, timing_header, done_timing);
@@ -456,10 +461,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
           const fs::path csv = dir / "traces" / name;
           CsvWriter w(csv.string());
           r = vservo::run(sc.model, sc.output.log_every, [&](const State& s) { w.row(s); });
-          w.commit();
-          fs::path side = csv;
-          side.replace_extension(".json");
-          write_sidecar(side.string(), sidecar_json(sc, r, csv.string(), w.rows()));
+          publish_run(w, sidecar_json(sc, r, csv.string(), w.rows()));
         } else {
           r = vservo::run(sc.model, sc.output.log_every, nullptr);
         }
@@ -490,7 +492,15 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
   int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), std::max<std::size_t>(1, pending.size())));
   std::vector<std::thread> pool;
-  for (int j = 0; j < n; ++j) pool.emplace_back(worker);
+  // A process limit may refuse threads: the sweep goes on with those it got, or on this one.
+  for (int j = 0; j < n; ++j) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  if (pool.empty()) worker();
   const auto report = [&] {
     if (progress)
       progress({finished.load(), static_cast<long>(pending.size()),
@@ -546,8 +556,14 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
     const fs::path mp = d / "manifest.json", sp = d / "summary.csv";
     if (!fs::exists(mp)) bad(mp.string(), "missing: not a sweep folder");
     if (!fs::exists(sp)) bad(sp.string(), "missing: that shard has not finished (run it with --resume)");
-    nlohmann::json m = nlohmann::json::parse(read_text(mp));
-    const std::string shard = m.value("shard", "1/1");
+    nlohmann::json m = parse_manifest(mp);
+    std::string shard;
+    try {
+      shard = m.value("shard", "1/1");
+      if (first.is_null()) total = m.value("total_runs", 0L);
+    } catch (const nlohmann::json::exception&) {
+      bad(mp.string(), "not a vservo-sim sweep manifest (damaged): shard or total_runs unreadable");
+    }
     int k = 0, n = 0;
     parse_shard(shard, k, n);
     m.erase("shard");
@@ -556,7 +572,6 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
     if (first.is_null()) {
       first = m;
       shard_seen.assign(static_cast<std::size_t>(n), false);
-      total = m.value("total_runs", 0L);
     } else if (m != first) {
       bad(mp.string(), "belongs to a different sweep than " + (dirs[0] / "manifest.json").string());
     }
@@ -567,13 +582,16 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
     if (lines.empty()) bad(sp.string(), "empty");
     if (header.empty()) header = lines[0];
     if (lines[0] != header) bad(sp.string(), "header differs");
-    for (std::size_t i = 1; i < lines.size(); ++i)
-      if (!rows.emplace(run_id_of(lines[i]), lines[i]).second)
-        bad(sp.string(), "run " + std::to_string(run_id_of(lines[i])) + " appears twice");
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      const std::string where = sp.string() + ":" + std::to_string(i + 1);
+      const long id = run_id_of(lines[i], where);
+      if (!rows.emplace(id, lines[i]).second) bad(where, "run " + std::to_string(id) + " appears twice");
+    }
     const fs::path tp = d / "timing.csv";
     if (fs::exists(tp)) {
       const auto tl = complete_lines(read_text(tp));
-      for (std::size_t i = 1; i < tl.size(); ++i) timing_rows.emplace(run_id_of(tl[i]), tl[i]);
+      for (std::size_t i = 1; i < tl.size(); ++i)
+        timing_rows.emplace(run_id_of(tl[i], tp.string() + ":" + std::to_string(i + 1)), tl[i]);
     }
   }
   for (std::size_t k = 0; k < shard_seen.size(); ++k)

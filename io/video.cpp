@@ -1,12 +1,12 @@
 #include "io/video.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
+#include "io/process.hpp"
 #include "io/scenario.hpp"
 #include "vision/render.hpp"
 
@@ -16,51 +16,52 @@ namespace {
 
 constexpr int kViewSize = 800;  // px, the side of the video frame
 
-// A temporary name beside `p` with the same extension (the writers pick the format by it).
-std::filesystem::path temp_beside(const std::filesystem::path& p) {
-  std::string name = ".";
-  name += p.stem().string();
-  name += ".tmp";
-  name += std::to_string(::getpid());
-  name += p.extension().string();
-  std::filesystem::path t = p;
-  t.replace_filename(name);
-  return t;
-}
-
-// ffmpeg encodes what we pipe to it: raw 8-bit BGR frames of kViewSize x kViewSize.
+// ffmpeg encodes what we pipe to it: raw 8-bit BGR frames of kViewSize x kViewSize, into a
+// temporary file with the final name's extension (ffmpeg picks the format by it).
 // (OpenCV's own writers would link some 240 libraries into every run of the program.)
-std::FILE* open_encoder(const std::filesystem::path& out, double fps, bool single) {
-  char head[160];
-  std::snprintf(head, sizeof head,
-                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt bgr24 -s %dx%d -r %g -i - %s '",
-                kViewSize, kViewSize, fps,
-                single ? "-frames:v 1" : "-c:v mpeg4 -q:v 3 -pix_fmt yuv420p");
-  std::string cmd = head;
-  cmd += out.string();
-  cmd += '\'';
-  std::FILE* f = ::popen(cmd.c_str(), "w");
-  if (!f) throw std::runtime_error(out.string() + ": cannot start ffmpeg");
-  return f;
-}
+struct Encoder {
+  AtomicFile file;
+  Subprocess ffmpeg;
 
-void write_frame(std::FILE* f, const cv::Mat& bgr, const std::filesystem::path& out) {
-  const std::size_t n = bgr.total() * bgr.elemSize();
-  if (std::fwrite(bgr.data, 1, n, f) != n) throw std::runtime_error(out.string() + ": ffmpeg stopped");
-}
+  Encoder(const std::filesystem::path& out, double fps, bool single)
+      : file(out, out.extension().string()), ffmpeg(command(file.temp_path(), fps, single)) {}
 
-void close_encoder(std::FILE* f, const std::filesystem::path& out) {
-  if (::pclose(f) != 0)
-    throw std::runtime_error(out.string() + ": ffmpeg failed (is it installed? scripts/setup.sh installs it)");
-}
+  static std::vector<std::string> command(const std::filesystem::path& temp, double fps, bool single) {
+    char size[32], rate[32];
+    std::snprintf(size, sizeof size, "%dx%d", kViewSize, kViewSize);
+    std::snprintf(rate, sizeof rate, "%.17g", fps);
+    std::vector<std::string> argv{"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-f", "rawvideo",
+                                  "-pix_fmt", "bgr24", "-s", size, "-r", rate, "-i", "pipe:0"};
+    if (single) {
+      argv.insert(argv.end(), {"-frames:v", "1"});
+    } else {
+      argv.insert(argv.end(), {"-c:v", "mpeg4", "-q:v", "3", "-pix_fmt", "yuv420p"});
+    }
+    argv.push_back("file:" + temp.string());  // "file:": a name is never taken for a protocol
+    return argv;
+  }
+
+  void frame(const cv::Mat& bgr) {
+    const std::size_t n = bgr.total() * bgr.elemSize();
+    if (!ffmpeg.write(std::string_view(reinterpret_cast<const char*>(bgr.data), n)))
+      throw OutputError(file.path().string() + ": ffmpeg stopped reading frames");
+  }
+
+  void publish() {
+    const int status = ffmpeg.finish();
+    if (status != 0)
+      throw OutputError(file.path().string() + ": ffmpeg failed (exit status " +
+                        std::to_string(status) + ")");
+    file.publish();
+  }
+};
 
 }  // namespace
 
 struct RunViewer::Impl {
   const Scenario& sc;
   vision::RenderConfig cfg;
-  std::filesystem::path video, video_tmp;
-  std::FILE* encoder = nullptr;
+  std::unique_ptr<Encoder> encoder;
   double period = 0, next = 0;
   std::vector<double> snaps;
   std::size_t next_snap = 0;
@@ -105,29 +106,24 @@ RunViewer::RunViewer(const Scenario& sc, const std::string& video, double video_
   impl_->stem = still_stem;
   if (video.empty()) return;
   if (video_fps <= 0) throw std::runtime_error("--video-fps must be > 0");
-  impl_->video = video;
-  impl_->video_tmp = temp_beside(impl_->video);
-  if (impl_->video.has_parent_path()) std::filesystem::create_directories(impl_->video.parent_path());
-  const std::string ext = impl_->video.extension().string();
-  if (ext != ".mp4" && ext != ".avi" && ext != ".mkv")
-    throw std::runtime_error(video + ": use a .mp4, .avi or .mkv file name");
-  impl_->encoder = open_encoder(impl_->video_tmp, video_fps, false);
+  if (!video_extension_ok(video))
+    throw std::invalid_argument(video + ": use a .mp4, .avi or .mkv file name");
+  impl_->encoder = std::make_unique<Encoder>(video, video_fps, false);
   impl_->period = 1.0 / video_fps;
 }
 
-RunViewer::~RunViewer() {
-  if (impl_ && impl_->encoder) {
-    ::pclose(impl_->encoder);
-    std::error_code ec;
-    std::filesystem::remove(impl_->video_tmp, ec);
-  }
+RunViewer::~RunViewer() = default;
+
+bool video_extension_ok(const std::filesystem::path& video) {
+  const std::string ext = video.extension().string();
+  return ext == ".mp4" || ext == ".avi" || ext == ".mkv";
 }
 
 void RunViewer::observe(const State& s) {
   Impl& im = *impl_;
   const double slack = 1e-9;
   if (im.encoder && s.t + slack >= im.next) {
-    write_frame(im.encoder, im.view(s), im.video);
+    im.encoder->frame(im.view(s));
     ++frames_;
     im.next += im.period;
   }
@@ -135,11 +131,9 @@ void RunViewer::observe(const State& s) {
     char name[64];
     std::snprintf(name, sizeof name, "_t%g.png", im.snaps[im.next_snap]);
     const std::filesystem::path out = im.stem + name;
-    const std::filesystem::path tmp = temp_beside(out);
-    std::FILE* f = open_encoder(tmp, 1.0, true);
-    write_frame(f, im.view(s), out);
-    close_encoder(f, out);
-    std::filesystem::rename(tmp, out);
+    Encoder still(out, 1.0, true);
+    still.frame(im.view(s));
+    still.publish();
     stills_.push_back(out.string());
     ++im.next_snap;
   }
@@ -147,10 +141,12 @@ void RunViewer::observe(const State& s) {
 
 void RunViewer::finish() {
   if (!impl_->encoder) return;
-  std::FILE* f = impl_->encoder;
-  impl_->encoder = nullptr;
-  close_encoder(f, impl_->video);
-  std::filesystem::rename(impl_->video_tmp, impl_->video);
+  impl_->encoder->publish();
+  impl_->encoder.reset();
+}
+
+std::vector<double> RunViewer::missed_snapshots() const {
+  return {impl_->snaps.begin() + static_cast<long>(impl_->next_snap), impl_->snaps.end()};
 }
 
 }  // namespace vservo

@@ -14,6 +14,9 @@ namespace vservo {
 
 struct Scenario;
 
+// Whether the video format is one the viewer writes (.mp4, .avi, .mkv).
+bool video_extension_ok(const std::filesystem::path& video);
+
 class RunViewer {
  public:
   // video: "" or FILE.mp4 / FILE.avi; snapshots: times (s) of PNG stills named
@@ -27,6 +30,7 @@ class RunViewer {
   void observe(const State& s);  // call for every evaluated step (or logged row)
   void finish();                 // close the video and move it into place
   long frames() const { return frames_; }
+  std::vector<double> missed_snapshots() const;  // times past the run's last row
   const std::vector<std::string>& stills() const { return stills_; }
 
  private:

@@ -5,7 +5,10 @@
 namespace vservo {
 
 double quantise(double pixels, Rounding rounding) {
-  // Truncation through an integer is exact for any image size and avoids a libm call.
+  // Truncation through an integer is exact for any image size and avoids a libm call. Past
+  // 2^62 px (a diverging arm) a double is already whole, and the cast would overflow.
+  constexpr double kWhole = 4.6e18;
+  if (!(std::abs(pixels) < kWhole)) return pixels;
   const double t = static_cast<double>(static_cast<long long>(pixels));
   if (rounding == Rounding::floor) return t > pixels ? t - 1.0 : t;
   const double frac = pixels - t;

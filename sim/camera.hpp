@@ -4,6 +4,7 @@
 //   K = K0 + Q(z / p2)                      side camera
 
 #include <cstdint>
+#include <stdexcept>
 
 #include "sim/kinematics.hpp"
 
@@ -19,6 +20,12 @@ struct ImagePoints {
 
 // A camera measurement from pixels, implemented outside the engine (vision/): it renders what
 // the cameras see of the true joint origins and extracts the marks' image coordinates.
+// The modelled system cannot go on (a mark lost from the image, an unreachable pose): the run
+// stops with this reason and keeps what it has logged.
+struct ModelFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct PixelMeasurement {
   virtual ~PixelMeasurement() = default;
   // (true origins, the last frame's marks or null, a per-frame noise seed) => marks, px

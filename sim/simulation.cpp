@@ -1,6 +1,7 @@
 #include "sim/simulation.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -158,14 +159,25 @@ std::string divergence_message(const Model& m, const State& s) {
   return "simulation diverged";
 }
 
-long step_count(const Model& m) { return std::lround(m.sim.duration / m.sim.dt); }
+long step_count(const Model& m) {
+  const double n = std::round(m.sim.duration / m.sim.dt);
+  return n < static_cast<double>(kMaxSteps) ? static_cast<long>(n) : kMaxSteps;
+}
 
 RunResult run(const Model& m, long log_every, const std::function<void(const State&)>& on_row) {
   RunResult result;
   State s = initial_state(m);
   const long n = step_count(m);
   for (long k = 0; k < n; ++k) {
-    evaluate(m, s);
+    try {
+      evaluate(m, s);
+    } catch (const ModelFailure& e) {
+      result.failed = true;
+      char at[48];
+      std::snprintf(at, sizeof at, "stopped at t = %g s: ", s.t);
+      result.message = at + std::string(e.what());
+      break;
+    }
     accumulate(result.metrics, m, s);
     if (on_row && k % log_every == 0) on_row(s);
     stage_integrate(m, s);

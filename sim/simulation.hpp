@@ -48,10 +48,14 @@ struct RunResult {
   Metrics metrics;
   long steps = 0;         // steps integrated
   bool diverged = false;
-  std::string message;    // why it diverged
+  bool failed = false;    // stopped by a ModelFailure (a mark lost, ...)
+  std::string message;    // why it diverged or failed
 };
 
-// Number of steps of the model: round(duration / dt).
+// The most steps a run may take (about 4 minutes of the SCARA step); the loader refuses more.
+inline constexpr long kMaxSteps = 1'000'000'000;
+
+// Number of steps of the model: round(duration / dt), at most kMaxSteps.
 long step_count(const Model& m);
 
 // Runs the model to its duration; on_row sees every log_every-th evaluated step.

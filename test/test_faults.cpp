@@ -219,7 +219,7 @@ TEST_CASE("the detection threshold bounds a healthy sensor's disagreement with t
 
 TEST_CASE("bad fault specs are one-line errors naming key and line", "[faults]") {
   CHECK(error_of("faults:\n  - joint: 4\n    time: 1\n") ==
-        "fixture.yaml:2: faults[0].joint: expected a joint 1, 2 or 3, got 4");
+        "fixture.yaml:2: faults[0].joint: expected a whole number in [1, 3], got 4");
   CHECK(error_of("faults:\n  - joint: 2\n    time: -1\n") ==
         "fixture.yaml:3: faults[0].time: expected a number >= 0, got -1");
   CHECK(error_of("faults:\n  - joint: 2\n    mode: melt\n") ==

@@ -124,10 +124,10 @@ TEST_CASE("an error in an included file names that file and line", "[scenario][e
 TEST_CASE("a missing file is a one-line error naming it", "[scenario][errors]") {
   TempDir dir;
   const auto missing = dir.path / "nope.yaml";
-  CHECK_THROWS_WITH(vservo::load_scenario(missing), missing.string() + ": cannot open file");
+  CHECK_THROWS_WITH(vservo::load_scenario(missing), missing.string() + ": cannot open file (no such file or directory)");
   const auto main = dir.write("main.yaml", "seed: 1\ninclude: [gone.yaml]\n");
   CHECK_THROWS_WITH(vservo::load_scenario(main),
-                    Catch::StartsWith(main.string() + ":2: include: cannot open"));
+                    Catch::StartsWith(main.string() + ":2: include: " + (dir.path / "gone.yaml").string() + ": cannot open file"));
 }
 
 TEST_CASE("include cycles are reported", "[scenario][errors]") {
@@ -177,7 +177,7 @@ TEST_CASE("a value out of range is an error naming the key and line", "[scenario
   CHECK(error_of("simulation:\n  step: -1e-4\n") ==
         "fixture.yaml:2: simulation.step: expected a number > 0, got -1e-4");
   CHECK(error_of("cameras:\n  side:\n    pixel_size: 0\n") ==
-        "fixture.yaml:3: cameras.side.pixel_size: expected a number > 0, got 0");
+        "fixture.yaml:3: cameras.side.pixel_size: expected a number in [1e-09, 1], got 0");
   CHECK(error_of("simulation: {step: 2, duration: 1}\n") ==
         "fixture.yaml:1: simulation.step: longer than simulation.duration");
   CHECK(error_of("robot:\n  stroke: [0.2, 0.1]\n") ==

@@ -59,16 +59,16 @@ TEST_CASE("latency delivers the frame taken N frames before the newest", "[timin
 
 TEST_CASE("a latency beyond the frame ring is a one-line error", "[timing]") {
   CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    latency: 9\n", "f.yaml"),
-                    "f.yaml:3: cameras.side.latency: expected at most 8 frames, got 9");
+                    "f.yaml:3: cameras.side.latency: expected a whole number in [0, 8], got 9");
   CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    frame_rate: -30\n", "f.yaml"),
-                    "f.yaml:3: cameras.side.frame_rate: expected a number > 0, got -30");
+                    "f.yaml:3: cameras.side.frame_rate: expected a number in (0, 1e+09], got -30");
   CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  overhead:\n    frame_rate: 0\n", "f.yaml"),
-                    "f.yaml:3: cameras.overhead.frame_rate: expected a number > 0, got 0");
+                    "f.yaml:3: cameras.overhead.frame_rate: expected a number in (0, 1e+09], got 0");
   CHECK_THROWS_WITH(vservo::scenario_from_text("cameras:\n  side:\n    latency: -1\n", "f.yaml"),
-                    "f.yaml:3: cameras.side.latency: expected a number >= 0, got -1");
+                    "f.yaml:3: cameras.side.latency: expected a whole number in [0, 8], got -1");
   CHECK_THROWS_WITH(
       vservo::scenario_from_text("cameras:\n  measurement: rendered\n  render:\n    overhead_size: [0, 2048]\n", "f.yaml"),
-      "f.yaml:4: cameras.render.overhead_size[0]: expected a number > 0, got 0");
+      "f.yaml:4: cameras.render.overhead_size[0]: expected a whole number in [1, 16384], got 0");
   CHECK_THROWS_WITH(
       vservo::scenario_from_text("cameras:\n  render:\n    distortion: [1.5, 0]\n", "f.yaml"),
       "f.yaml:3: cameras.render.distortion[0]: expected a number in [-1, 1], got 1.5");

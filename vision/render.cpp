@@ -18,7 +18,7 @@ namespace {
 constexpr int kShift = 12;
 constexpr double kOne = static_cast<double>(1 << kShift);
 constexpr double kMaxCoord = static_cast<double>(1 << 18);  // px: beyond, int overflow: not drawn
-constexpr int kMaxImageSide = 16384;                        // px
+
 constexpr double kThreshold = 177.0;  // g > 177: midway (177.5) between grey 100 and white 255
 constexpr int kNoiseTile = 64;        // px: noise is drawn per 64 x 64 tile of the full image
 constexpr int kSearchSlack = 16;      // px: first window reaches this far around the prediction
@@ -388,7 +388,7 @@ std::string describe(const cv::Point2d& p) {
   s << "measure_rendered: mark " << m.name << " touches the border of the " << m.camera
     << " image (" << size.width << " x " << size.height << " px) at " << describe(b.mean)
     << " px: it is partly outside the image";
-  throw std::runtime_error(s.str());
+  throw ModelFailure(s.str());
 }
 
 // Tracker search: windows centred on the prediction, doubled while the mark is missing or
@@ -434,7 +434,7 @@ cv::Point2d track(const Scene& s, const RenderConfig& cfg, const MarkSpec& m,
   e << "measure_rendered: mark " << m.name << " not found in the " << m.camera << " image ("
     << s.size.width << " x " << s.size.height << " px): searched windows around the predicted "
     << m.coords << " = " << describe(predicted) << " px up to the whole image";
-  throw std::runtime_error(e.str());
+  throw ModelFailure(e.str());
 }
 
 // mean grey level of the 3 x 3 pixels around p (0 off the image)
@@ -536,7 +536,7 @@ ImagePoints measure_rendered(const Cameras& cams, const RenderConfig& cfg, const
         << "predicted " << m.coords << " = " << describe(lost2 ? p2 : p1)
         << " px up to the whole image, and the nearest mark there is " << (lost2 ? m1 : m2).name
         << ", at " << describe(c1) << " px";
-      throw std::runtime_error(e.str());
+      throw ModelFailure(e.str());
     }
     const cv::Point2d k = track(side, cfg, mr, {side_column(cfg), predicted->K}, noise_seed);
     ip.I1 = c1.x, ip.J1 = c1.y, ip.I2 = c2.x, ip.J2 = c2.y, ip.K = k.y;
@@ -557,7 +557,7 @@ ImagePoints measure_rendered(const Cameras& cams, const RenderConfig& cfg, const
         << " not found in the overhead image (" << top.size.width << " x " << top.size.height
         << " px): searched the whole image (no prediction), found " << blobs.size()
         << " mark-like blob" << (blobs.size() == 1 ? "" : "s");
-      throw std::runtime_error(e.str());
+      throw ModelFailure(e.str());
     }
     // O1 is the mark joined to the base axis by link 1. Both or neither can pass that test
     // only when link 2 lies along link 1 (q2 near 0 or pi), where O1's distance from the base,
@@ -591,7 +591,7 @@ ImagePoints measure_rendered(const Cameras& cams, const RenderConfig& cfg, const
       std::ostringstream e;
       e << "measure_rendered: mark ring not found in the side image (" << side.size.width << " x "
         << side.size.height << " px): searched the whole image (no prediction)";
-      throw std::runtime_error(e.str());
+      throw ModelFailure(e.str());
     }
     if (touches_border(best->box, side.size)) outside(mr, *best, side.size);
     ip.K = weighted_centroid(img, image.tl(), labels, *best, mr.margin, side.size).y;

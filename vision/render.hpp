@@ -22,6 +22,8 @@
 
 namespace vservo::vision {
 
+inline constexpr int kMaxImageSide = 16384;  // px, either side of a rendered image
+
 struct RenderConfig {  // every length in metres of object space, unless px
   int overhead_width = 2048, overhead_height = 2048;  // px
   int side_width = 256, side_height = 2048;           // px

@@ -1,28 +1,21 @@
-"""The plotting scripts' shared start: numpy and matplotlib from Debian's python3.
+"""The plotting scripts' check for numpy and matplotlib, made before they import them.
 
-The python3 first on PATH may be one without matplotlib (a pyenv, say); then the script is
-run again under /usr/bin/python3, once. Without matplotlib anywhere: one line, exit 2.
+Importing this module does nothing. Each script's main() calls require(PROG) first, so
+that without numpy or matplotlib it says so in one line and exits 2 (no traceback).
 """
 
-import os
 import sys
 
-SYSTEM_PYTHON = "/usr/bin/python3"
 
-
-def ensure_matplotlib(prog, script):
-    """Import numpy and matplotlib, or re-execute `script` under Debian's python3."""
+def require(prog):
+    """Exit 2 with one line on stderr when numpy or matplotlib cannot be imported."""
     try:
         import numpy  # noqa: F401
-        import matplotlib  # noqa: F401
+        import matplotlib.figure  # noqa: F401
+        import mpl_toolkits.mplot3d  # noqa: F401
     except ImportError as exc:
-        here = os.path.realpath(sys.executable or "")
-        if (os.path.exists(SYSTEM_PYTHON) and here != os.path.realpath(SYSTEM_PYTHON)
-                and not os.environ.get("VSERVO_PLOT_REEXEC")):
-            os.environ["VSERVO_PLOT_REEXEC"] = "1"
-            os.execv(SYSTEM_PYTHON, [SYSTEM_PYTHON, os.path.abspath(script)] + sys.argv[1:])
-        sys.stderr.write(f"{prog}: error: {exc.name or exc}: not importable; install Debian's "
-                         "python3-matplotlib and run with /usr/bin/python3\n")
+        # Debian's python3-matplotlib brings python3-numpy along
+        name = "numpy" if (exc.name or "").split(".")[0] == "numpy" else "matplotlib"
+        sys.stderr.write(f"{prog}: error: {name} is not installed "
+                         "(Debian: apt-get install python3-matplotlib)\n")
         sys.exit(2)
-    import matplotlib
-    matplotlib.use("Agg")

@@ -58,8 +58,8 @@ unparsable CSV, bad option): one line on stderr naming the file and the column, 
 written; 130 interrupted. Each figure is written under a temporary name in the output's
 folder and renamed when complete, so no truncated image is left under the final name.
 
-Needs Debian's python3-matplotlib (and python3-numpy); run it with /usr/bin/python3 (the
-script re-executes itself there if the python3 it was started with lacks matplotlib).
+Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib); without them it
+says so in one line and exits 2. Importing the module has no side effect.
 """
 
 import argparse
@@ -68,21 +68,19 @@ import os
 import sys
 import tempfile
 
+import mpl_env
+
 PROG = "plot_run.py"
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpl_env import ensure_matplotlib  # noqa: E402
-
-ensure_matplotlib(PROG, __file__)
-
-import numpy as np  # noqa: E402
-import matplotlib  # noqa: E402,F401
-
-from matplotlib.colors import to_rgb  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.ticker import MaxNLocator  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
-from mpl_toolkits.mplot3d import Axes3D  # noqa: E402,F401  (registers the 3-D projection)
+try:  # main() checks them first (mpl_env.require): importing works without them
+    import numpy as np
+    from matplotlib.colors import to_rgb
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
+except ImportError:
+    pass
 
 FIG1_SIZE = (12.0, 7.0)
 FIG2_SIZE = (12.0, 8.5)
@@ -798,6 +796,7 @@ def fail(msg, code):
 
 def main(argv=None):
     global DPI, BUCKETS, PATH_POINTS
+    mpl_env.require(PROG)
     args = build_parser().parse_args(argv)
     if args.dpi:
         DPI = args.dpi

@@ -41,8 +41,8 @@ Exit codes: 0 done; 1 cannot write the output; 2 bad input (missing file, missin
 not a sweep summary, bad option): one line on stderr, nothing written; 130 interrupted.
 The figure is written under a temporary name beside the output and renamed when complete.
 
-Needs Debian's python3-matplotlib (and python3-numpy); run it with /usr/bin/python3 (the
-script re-executes itself there if the python3 it was started with lacks matplotlib).
+Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib); without them it
+says so in one line and exits 2. Importing the module has no side effect.
 """
 
 import argparse
@@ -55,19 +55,17 @@ import re
 import sys
 import tempfile
 
+import mpl_env
+
 PROG = "plot_sweep.py"
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpl_env import ensure_matplotlib  # noqa: E402
-
-ensure_matplotlib(PROG, __file__)
-
-import numpy as np  # noqa: E402
-import matplotlib  # noqa: E402,F401
-
-from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.ticker import NullFormatter  # noqa: E402
+try:  # main() checks them first (mpl_env.require): importing works without them
+    import numpy as np
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import NullFormatter
+except ImportError:
+    pass
 
 DPI = 110
 
@@ -503,6 +501,7 @@ def save(fig, path):
 
 
 def main(argv=None):
+    mpl_env.require(PROG)
     args = build_parser().parse_args(argv)
     try:
         if args.y and not args.x:

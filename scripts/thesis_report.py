@@ -14,7 +14,7 @@ Every KEY the report makes must have its markers in the document and every marke
 a KEY: otherwise nothing is written and the exit code is 1.
 
 Exit codes: 0 done; 1 a run, a column or a marker is missing, or a file cannot be written
-(one line on stderr).
+(one line on stderr); 2 numpy or matplotlib is not installed (one line on stderr).
 """
 
 import argparse
@@ -26,14 +26,16 @@ import re
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import plot_run as P  # noqa: E402  (re-executes under /usr/bin/python3 if needed)
+import mpl_env
+import plot_run as P
 
-import numpy as np  # noqa: E402
-from numpy.lib.stride_tricks import sliding_window_view  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
+try:  # main() checks them first (mpl_env.require): importing works without them
+    import numpy as np
+    from numpy.lib.stride_tricks import sliding_window_view
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+except ImportError:
+    pass
 
 PROG = "thesis_report.py"
 DPI = 90
@@ -1767,6 +1769,7 @@ def rewrite(doc, sections):
 # ----------------------------------------------------------------------------- main
 
 def main(argv=None):
+    mpl_env.require(PROG)
     ap = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n")[0])
     ap.add_argument("--runs", default="runs/thesis", help="folder with manifest.tsv and the runs")
     ap.add_argument("--figures", default="docs/figures", help="folder for the PNGs")

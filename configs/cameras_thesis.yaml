@@ -1,4 +1,4 @@
-# The thesis' two scaled orthographic cameras (model-notes section 2).
+# The thesis' two scaled orthographic cameras (docs/model.md, section 3).
 # Overhead camera 1 m above the top planes of joints 1, 2; side camera 0.5 m from the
 # prismatic axis. Only the object-space pixel size matters.
 cameras:

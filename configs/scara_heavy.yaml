@@ -1,5 +1,5 @@
 # Thesis robot, heavy mass set (Figs 5.2-5.4, 5.6-1, 5.7-1, 5.8, 5.11, 6.x).
-# Adept One link lengths; heavy-set friction is a documented choice (model-notes section 1):
+# Adept One link lengths; heavy-set friction is a documented choice (docs/model.md, sections 1-2):
 # 10% of the mean |tau| of a frictionless TRAJ1 run.
 robot:
   link_lengths: [0.425, 0.375]   # a1, a2, m

@@ -1,4 +1,4 @@
-# What every thesis experiment shares: cameras, default gains, integrator (model-notes 3, 5.5).
+# What every thesis experiment shares: cameras, default gains, integrator (docs/model.md, sections 3, 4, 8).
 include: cameras_thesis.yaml
 controller:
   kp: [4000, 3000, 20000]    # N m/rad, N m/rad, N/m

@@ -4,8 +4,8 @@
 #   scripts/reproduce_thesis.sh [BUILD_DIR]      (default BUILD_DIR: build)
 #
 # Runs every scenarios/fig*.yaml, the Chapter 6 measuring runs, the false-alarm sweep (into
-# runs/thesis/false_alarms/), then the variants of the ambiguity study (model-notes
-# section 8) through --set, into runs/thesis/ (scratch: emptied first), then one
+# runs/thesis/false_alarms/), then the variants of the ambiguity study (docs/model.md,
+# section 12) through --set, into runs/thesis/ (scratch: emptied first), then one
 # /usr/bin/python3 scripts/thesis_report.py process that draws the figures into
 # docs/figures/ and rewrites the generated sections of docs/reproduction.md.
 # runs/thesis/manifest.tsv lists every run (name, scenario, --set overrides) for the report.

@@ -35,9 +35,9 @@
 #
 # Examples:
 #   scripts/sweep_parallel.sh -n 3 -j 3 -o runs/gains -- scenarios/studies/traj3_gains.yaml
-#   scripts/sweep_parallel.sh -n 8 --hosts nodeA,nodeB -o /shared/runs/mc -- \
+#   scripts/sweep_parallel.sh -n 8 --hosts nodeA,nodeB -o /nfs/runs/mc -- \
 #       scenarios/fig5_6_1.yaml --seeds 1000
-#   scripts/sweep_parallel.sh -n 8 --hosts nodeA,nodeB -o /shared/runs/mc --resume -- \
+#   scripts/sweep_parallel.sh -n 8 --hosts nodeA,nodeB -o /nfs/runs/mc --resume -- \
 #       scenarios/fig5_6_1.yaml --seeds 1000          # after an interruption
 #
 # Exit codes: 0 done; 2 bad usage; otherwise the failing shard's or merge's exit code (2 bad

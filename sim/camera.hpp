@@ -1,5 +1,5 @@
 #pragma once
-// Scaled orthographic projection plus digitisation (model-notes section 2, eqs 4.16-4.22):
+// Scaled orthographic projection plus digitisation (docs/model.md, section 3; thesis eqs 4.16-4.22):
 //   I = I0 + Q(x / p),  J = J0 + Q(y / p)   overhead camera, p = object-space pixel size
 //   K = K0 + Q(z / p2)                      side camera
 

@@ -1,5 +1,5 @@
 #pragma once
-// Independent-joint PD on image-space errors (model-notes section 3): tau = Kp e + Kd edot,
+// Independent-joint PD on image-space errors (docs/model.md, section 4): tau = Kp e + Kd edot,
 // saturated at the torque limits when they are on.
 
 #include "sim/state.hpp"

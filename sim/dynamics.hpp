@@ -1,5 +1,5 @@
 #pragma once
-// Thin-rod Lagrange dynamics with Coulomb friction (model-notes section 1):
+// Thin-rod Lagrange dynamics with Coulomb friction (docs/model.md, section 2):
 //   tau = M(q) qdd + N(q, qd) + F(qd)
 
 #include "sim/model.hpp"

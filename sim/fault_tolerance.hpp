@@ -1,6 +1,6 @@
 #pragma once
 // Joint sensors, their faults, vision takeover and fault detection (thesis Chapter 6,
-// model-notes section 7). Each joint's controller error comes from its source: the joint
+// docs/model.md, section 9). Each joint's controller error comes from its source: the joint
 // sensor (joint space) or the cameras (image space). At the switch the failed joint goes to
 // the camera; `stop` and `partial` also replace the trajectory by a stop.
 

@@ -1,5 +1,5 @@
 #pragma once
-// SCARA forward and inverse kinematics (model-notes section 1).
+// SCARA forward and inverse kinematics (docs/model.md, section 1).
 // Frames: base frame B, z up; O1 elbow axis, O2 prismatic axis, O3 end point.
 
 #include "sim/model.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Joint values recovered from digital image coordinates (model-notes section 2):
+// Joint values recovered from digital image coordinates (docs/model.md, section 3):
 //   theta1 = atan2(J1 - J0, I1 - I0),  phi = atan2(J2 - J1, I2 - I1),  q2 = theta1 - phi
 //   (or q2 by the inverse kinematics of O2 with the nominal lengths, positive root)
 //   q3 = d1 - (K - K0) p2

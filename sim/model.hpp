@@ -1,6 +1,6 @@
 #pragma once
 // The immutable model of one run: robot, cameras, controller, trajectory, integrator.
-// Plain structs with in-class defaults (the thesis' values, model-notes.md); the scenario
+// Plain structs with in-class defaults (the thesis' values, docs/model.md); the scenario
 // loader fills them, nothing in the engine changes them during a run.
 
 #include <cstdint>

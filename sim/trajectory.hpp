@@ -1,5 +1,5 @@
 #pragma once
-// Desired joint trajectories TRAJ1-3 (model-notes section 4) with their velocities.
+// Desired joint trajectories TRAJ1-3 (docs/model.md, section 6) with their velocities.
 
 #include "sim/model.hpp"
 

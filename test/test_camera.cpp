@@ -1,4 +1,4 @@
-// Cameras, digitisation and joint recovery from the image (model-notes section 2).
+// Cameras, digitisation and joint recovery from the image (docs/model.md, section 3).
 
 #include <catch2/catch.hpp>
 

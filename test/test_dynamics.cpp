@@ -1,4 +1,4 @@
-// Lagrange dynamics of the thin-rod SCARA (model-notes section 1), checked against the
+// Lagrange dynamics of the thin-rod SCARA (docs/model.md, section 2), checked against the
 // kinetic energy of the bodies computed here from their own geometry, the Christoffel
 // symbols of M, and energy conservation under integration.
 

@@ -1,4 +1,4 @@
-// The thesis figures' scenarios against the numbers the thesis reports (model-notes 6).
+// The thesis figures' scenarios against the numbers the thesis reports (docs/model.md, section 11).
 
 #include <catch2/catch.hpp>
 

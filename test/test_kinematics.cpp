@@ -1,4 +1,4 @@
-// Forward/inverse kinematics and the Jacobian of the SCARA arm (model-notes section 1).
+// Forward/inverse kinematics and the Jacobian of the SCARA arm (docs/model.md, section 1).
 
 #include <catch2/catch.hpp>
 

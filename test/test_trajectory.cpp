@@ -1,4 +1,4 @@
-// Desired trajectories TRAJ1-3 (model-notes section 4).
+// Desired trajectories TRAJ1-3 (docs/model.md, section 6).
 
 #include <catch2/catch.hpp>
 

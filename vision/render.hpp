@@ -1,6 +1,6 @@
 #pragma once
 // Synthetic camera images of the SCARA arm and the measurement of the marks from their pixels
-// (model-notes section 2). The analytic camera model is I = I0 + Q(x/p), J = J0 + Q(y/p),
+// (docs/model.md, section 3). The analytic camera model is I = I0 + Q(x/p), J = J0 + Q(y/p),
 // K = K0 + Q(z/p2); here the same projection is drawn into 8-bit grey images (OpenCV core +
 // imgproc only) and the marks are found again by thresholding and image moments, so that a
 // run can be driven by what a real tracker would extract (blur, noise, lens distortion).
@@ -33,7 +33,7 @@ struct RenderConfig {  // every length in metres of object space, unless px
   double pixel_noise = 0.0;         // sigma of additive grey-level noise (0..255 scale)
   // Radial distortion about the image centre ((width-1)/2, (height-1)/2):
   // x_d = x_u (1 + k1 r^2 + k2 r^4), r = |x_u| / f, f = distance / pixel_size in px
-  // (distance 1 m overhead, 0.5 m side: model-notes section 2).
+  // (distance 1 m overhead, 0.5 m side: docs/model.md, section 3).
   double k1 = 0.0, k2 = 0.0;
 };
 

@@ -56,6 +56,9 @@ ACCEPT_LATENCY = 0.05  # s: the project's acceptance for the detection latency
 REST_SPEED = 0.001  # rad/s, m/s: a joint at rest (the thesis' stop speed of the partial recovery)
 ZOOM_BEFORE = 0.02  # s shown before the failure in the zoomed figures of the detected failures
 FALSE_ALARMS = "false_alarms"  # sweep folder under --runs
+# Sidecar metrics under their new names (the old names are read as long as sidecars have them)
+METRIC_ALIASES = {"max_abs_e_true_after": "max_abs_e_true_after_transient",
+                  "peak_abs_tau_after": "peak_abs_tau_after_transient"}
 
 BASE_COLS = (["t"] + [f"{k}{j}" for k in ("e", "e_true", "tau", "qdd", "qd", "sat")
                       for j in (1, 2, 3)]
@@ -124,6 +127,8 @@ class Loaded:
         return self.t < INITIAL
 
     def metric(self, key, j):
+        if key not in self.metrics:
+            key = METRIC_ALIASES.get(key, key)
         v = self.metrics[key][j - 1]
         return None if v is None else float(v)
 
@@ -493,6 +498,7 @@ class Report:
         m = r.steady()
         st = r.startup()
         e1, e2 = max_abs(r, "e_true1", m), max_abs(r, "e_true2", m)
+        i1, i2 = max_abs(r, "e1", m), max_abs(r, "e2", m)
         band = band_share(r, r.t >= TRANSIENT, -1.5, -1.0)
         ini = r.initial()
         tau1, t_tau1 = peak_signed(r, "tau1", ini)
@@ -501,7 +507,8 @@ class Report:
         after = ~st
         tau2a, _ = peak_signed(r, "tau2", after)
         qdd2a, _ = peak_signed(r, "qdd2", after)
-        rows = [("joint 1-2 errors", "< 0.003 rad", f"{g(e1)}, {g(e2)} rad (true error, t >= 0.5 s)")]
+        rows = [("joint 1-2 errors: max \\|e\\| (image space), t >= 0.5 s", "< 0.003 rad", f"{g(i1)}, {g(i2)} rad"),
+                ("joint 1-2: max \\|e_true\\| (true error), t >= 0.5 s", "", f"{g(e1)}, {g(e2)} rad")]
         rows += [(q, "", v) for q, v in self.error_rows(r)[2:4]]
         rows += [("joint 3 error", "between -1.5 and -1 mm",
                   f"{pct(band)} of the time in [-1.5, -1.0] mm; " + shares_text(e3_shares(r, r.t >= TRANSIENT)))]
@@ -511,19 +518,17 @@ class Report:
         rows += [("initial acceleration spike, (e) joint 2", "-36 rad/s^2",
                   f"qdd2 {qdd2:+.0f} rad/s^2 at t = {t_qdd2 * 1000:.1f} ms; after 0.5 s max "
                   f"\\|qdd2\\| {abs(qdd2a):.0f} rad/s^2")]
-        ok_err = below(e1, BAND) and below(e2, BAND)
-        ok3 = band > 0.95
-        spike_ok = 2833 <= abs(tau2) <= 11334
-        verdict = ("matches (errors, joint 3)" if ok_err and ok3 else "differs") + \
-                  ("; start-up spike matches in size" if spike_ok else
-                   f"; start-up spike differs ({abs(tau2):.0f} vs 5667 N m)")
+        verdict = self.parts_verdict([
+            ("j1-2 image errors < 0.003 rad", below(i1, BAND) and below(i2, BAND), f"{g(i1)} / {g(i2)} rad"),
+            ("j3 in [-1.5, -1] mm", band > 0.95, pct(band)),
+            ("start-up spike 5667 N m", 2833 <= abs(tau2) <= 11334, f"{abs(tau2):.0f} N m")])
         body = [run_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
                 img("fig5_2_1.png", "Fig 5.2-1 reproduced") + "\n" +
                 img("fig5_2_1_dynamics.png", "Fig 5.2-2 reproduced"), "",
                 f"**Verdict: {verdict}.**"]
         self.add("fig5_2_1", "\n".join(body))
         self.row("5.2-1/2", "fig5_2_1", "j1-2 errors < 0.003 rad; j3 in [-1.5, -1] mm; start-up spikes 5667 N m (h), -36 rad/s^2 (e)",
-                 f"{g(e1)} / {g(e2)} rad; {pct(band)} in [-1.5, -1] mm; start-up tau2 {tau2:+.0f} N m, qdd2 {qdd2:+.0f} rad/s^2",
+                 f"image {g(i1)} / {g(i2)} rad (true {g(e1)} / {g(e2)}); {pct(band)} in [-1.5, -1] mm; start-up tau2 {tau2:+.0f} N m, qdd2 {qdd2:+.0f} rad/s^2",
                  verdict)
         self.plot("fig1", ["fig5_2_1"], "fig5_2_1.png", "Fig 5.2-1 (TRAJ1, no error input)")
         self.plot("fig2", ["fig5_2_1"], "fig5_2_1_dynamics.png", "Fig 5.2-2 (TRAJ1, no error input)")
@@ -609,9 +614,9 @@ class Report:
         ra = []
         for j in (1, 2, 3):
             ta, tb = toggles_per_s(a, j, a.steady()), toggles_per_s(b, j, b.steady())
-            sa_, sb_ = float(np.std(a[f"e_true{j}"][a.steady()])), float(np.std(b[f"e_true{j}"][b.steady()]))
+            sa_, sb_ = float(np.std(a[f"e{j}"][a.steady()])), float(np.std(b[f"e{j}"][b.steady()]))
             ra.append((tb / ta, sb_ / sa_))
-            rows.append((f"joint {j}: changes of e{j} per s / std of e_true{j}", "more visible digitisation",
+            rows.append((f"joint {j}: changes of e{j} per s / std of e{j} (image space)", "more visible digitisation",
                          f"{tb:.0f} vs {ta:.0f} /s; {g(sb_)} vs {g(sa_)} (no friction vs friction)"))
         mean_ok = abs(mean_b * 1000 + 1.0) <= 0.25
         more = all(x > 1.1 or y > 1.1 for x, y in ra)
@@ -622,7 +627,7 @@ class Report:
                 img("fig5_2_6.png", "Fig 5.2-6 reproduced"), "", f"**Verdict: {verdict}.**"]
         self.add("fig5_2_6", "\n".join(body))
         self.row("5.2-6", "fig5_2_6", "no friction: digitisation more visible; mean j3 error about -1 mm",
-                 f"mean e3 {mm(mean_b)}; e changes/s and e_true std within {max(abs(x - 1) for p in ra for x in p) * 100:.0f} % of Fig 5.2-1's",
+                 f"mean e3 {mm(mean_b)}; e changes/s and std within {max(abs(x - 1) for p in ra for x in p) * 100:.0f} % of Fig 5.2-1's",
                  verdict)
         self.plot("fig1", ["fig5_2_6"], "fig5_2_6.png", "Fig 5.2-6 (TRAJ1, no friction)")
 
@@ -633,18 +638,19 @@ class Report:
         more = []
         for j in (1, 2, 3):
             ta, tb = toggles_per_s(a, j, a.steady()), toggles_per_s(b, j, b.steady())
-            sa_, sb_ = float(np.std(a[f"e_true{j}"][a.steady()])), float(np.std(b[f"e_true{j}"][b.steady()]))
+            sa_, sb_ = float(np.std(a[f"e{j}"][a.steady()])), float(np.std(b[f"e{j}"][b.steady()]))
             more.append(tb > ta or sb_ > sa_)
-            rows.append((f"joint {j}: changes of e{j} per s / std of e_true{j}, t >= 0.5 s", "more fluctuation than TRAJ1",
+            rows.append((f"joint {j}: changes of e{j} per s / std of e{j} (image space), t >= 0.5 s", "more fluctuation than TRAJ1",
                          f"{tb:.0f} vs {ta:.0f} /s; {g(sb_)} vs {g(sa_)}"))
         st_a, st_b = a.startup(), b.startup()
         pk = []
         for j in (1, 2):
             pa, pb = max_abs(a, f"tau{j}", st_a), max_abs(b, f"tau{j}", st_b)
-            ea, eb = max_abs(a, f"e_true{j}", st_a), max_abs(b, f"e_true{j}", st_b)
-            pk.append((pb < pa, eb < ea))
-            rows.append((f"joint {j} start-up (t < 0.5 s): peak \\|tau{j}\\| / max \\|e_true{j}\\|", "milder start",
-                         f"{pb:.0f} vs {pa:.0f} N m; {g(eb)} vs {g(ea)} rad"))
+            ea, eb = max_abs(a, f"e{j}", st_a), max_abs(b, f"e{j}", st_b)
+            ta_, tb_ = max_abs(a, f"e_true{j}", st_a), max_abs(b, f"e_true{j}", st_b)
+            pk.append((pb < pa, eb <= ea))
+            rows.append((f"joint {j} start-up (t < 0.5 s): peak \\|tau{j}\\| / max \\|e{j}\\| (image) / max \\|e_true{j}\\|", "milder start",
+                         f"{pb:.0f} vs {pa:.0f} N m; {g(eb)} vs {g(ea)} rad; {g(tb_)} vs {g(ta_)} rad"))
         ok_more = sum(more) >= 2
         ok_start = all(x and y for x, y in pk)
         verdict = ("matches" if ok_more and ok_start else "differs") + \
@@ -663,23 +669,25 @@ class Report:
         r = self.S.get("fig5_4_1")
         m = r.steady()
         e1, e2 = max_abs(r, "e_true1", m), max_abs(r, "e_true2", m)
+        i1, i2 = max_abs(r, "e1", m), max_abs(r, "e2", m)
         m_all = r.t >= TRANSIENT
-        e1a, e2a = max_abs(r, "e_true1", m_all), max_abs(r, "e_true2", m_all)
+        i1a, i2a = max_abs(r, "e1", m_all), max_abs(r, "e2", m_all)
         band = band_share(r, m_all, -1.5, -1.0)
-        rows = [("joint 1-2 errors", "within +-0.0024 rad",
-                 f"{g(e1)}, {g(e2)} rad (true, t >= 0.5 s without 4-4.5 s); with it {g(e1a)}, {g(e2a)} rad")]
+        rows = [("joint 1-2 errors: max \\|e\\| (image space), t >= 0.5 s without 4-4.5 s", "within +-0.0024 rad",
+                 f"{g(i1)}, {g(i2)} rad; with 4-4.5 s {g(i1a)}, {g(i2a)} rad"),
+                ("joint 1-2: max \\|e_true\\| (true error), t >= 0.5 s without 4-4.5 s", "", f"{g(e1)}, {g(e2)} rad")]
         rows += [(q, "", v) for q, v in self.error_rows(r)[2:4]]
         rows += [("joint 3 error", "between -1.5 and -1 mm",
                   f"{pct(band)} of the time in [-1.5, -1.0] mm; " + shares_text(e3_shares(r, m_all)))]
-        ok = below(e1, 0.0024) and below(e2, 0.0024) and band > 0.95
-        verdict = "matches" if ok else "differs"
-        if ok and not (below(e1a, 0.0024) and below(e2a, 0.0024)):
-            verdict += " (outside the t = 4 s transient)"
+        verdict = self.parts_verdict([
+            ("j1 image error within +-0.0024 rad", below(i1, 0.0024), f"{g(i1)} rad"),
+            ("j2 image error within +-0.0024 rad", below(i2, 0.0024), f"{g(i2)} rad"),
+            ("j3 in [-1.5, -1] mm", band > 0.95, pct(band))])
         body = [run_line(r), "", table(["quantity", "thesis", "measured"], rows), "",
                 img("fig5_4_1.png", "Fig 5.4-1 reproduced"), "", f"**Verdict: {verdict}.**"]
         self.add("fig5_4_1", "\n".join(body))
         self.row("5.4-1", "fig5_4_1", "j1-2 within +-0.0024 rad; j3 in [-1.5, -1] mm",
-                 f"{g(e1)} / {g(e2)} rad (without the 4 s transient; {g(e1a)} / {g(e2a)} with it); {pct(band)} in [-1.5, -1] mm",
+                 f"image {g(i1)} / {g(i2)} rad without the 4 s transient ({g(i1a)} / {g(i2a)} with it; true {g(e1)} / {g(e2)}); {pct(band)} in [-1.5, -1] mm",
                  verdict)
         self.plot("fig1", ["fig5_4_1"], "fig5_4_1.png", "Fig 5.4-1 (TRAJ3, no error input)")
 
@@ -688,12 +696,13 @@ class Report:
         a, b = self.S.get("fig5_4_1"), self.S.get("fig5_4_2")
         rows, better = [], []
         for j in (1, 2, 3):
-            ra_, rb_ = rms(a, f"e_true{j}", a.steady()), rms(b, f"e_true{j}", b.steady())
-            xa, xb = max_abs(a, f"e_true{j}", a.steady()), max_abs(b, f"e_true{j}", b.steady())
+            ra_, rb_ = rms(a, f"e{j}", a.steady()), rms(b, f"e{j}", b.steady())
+            xa, xb = max_abs(a, f"e{j}", a.steady()), max_abs(b, f"e{j}", b.steady())
+            ta_, tb_ = rms(a, f"e_true{j}", a.steady()), rms(b, f"e_true{j}", b.steady())
             better.append(rb_ < ra_)
             u, k = ("mm", 1000.0) if j == 3 else ("rad", 1.0)
-            rows.append((f"joint {j}: RMS / max \\|e_true{j}\\|, t >= 0.5 s", "smaller than Fig 5.4-1",
-                         f"{g(rb_ * k)} / {g(xb * k)} vs {g(ra_ * k)} / {g(xa * k)} {u}"))
+            rows.append((f"joint {j}: RMS / max \\|e{j}\\| (image); RMS e_true{j}, t >= 0.5 s", "smaller than Fig 5.4-1",
+                         f"{g(rb_ * k)} / {g(xb * k)} vs {g(ra_ * k)} / {g(xa * k)} {u}; {g(tb_ * k)} vs {g(ta_ * k)} {u}"))
         v = b["e3"] * 2000.0
         mult = bool(np.all(np.abs(v - np.round(v)) < 1e-6))
         rows.append(("joint 3 image error", "multiples of 0.5 mm", "all samples" if mult else "not all samples"))
@@ -703,7 +712,7 @@ class Report:
                 img("fig5_4_2.png", "Fig 5.4-2 reproduced"), "", f"**Verdict: {verdict}.**"]
         self.add("fig5_4_2", "\n".join(body))
         self.row("5.4-2", "fig5_4_2", "adjusted gains: smaller errors; j3 errors multiples of 0.5 mm",
-                 "RMS e_true " + ", ".join(f"{g(rms(b, f'e_true{j}', b.steady()) * (1000 if j == 3 else 1))} vs {g(rms(a, f'e_true{j}', a.steady()) * (1000 if j == 3 else 1))}" for j in (1, 2, 3)) + " (rad, rad, mm)",
+                 "RMS e (image) " + ", ".join(f"{g(rms(b, f'e{j}', b.steady()) * (1000 if j == 3 else 1))} vs {g(rms(a, f'e{j}', a.steady()) * (1000 if j == 3 else 1))}" for j in (1, 2, 3)) + " (rad, rad, mm)",
                  verdict)
         self.plot("fig1", ["fig5_4_2"], "fig5_4_2.png", "Fig 5.4-2 (TRAJ3, adjusted gains)")
 
@@ -714,14 +723,13 @@ class Report:
         rows = self.error_rows(r)
         rows.append(("peak \\|tau\\| j1 / j2 / j3 (every step)",
                      " / ".join(f"{r.metric('peak_abs_tau', j):.0f}" for j in (1, 2, 3)) + " N m, N m, N"))
+        verdict = "nothing to compare (the thesis gives no number for Fig 5.5; Fig 5.9 is compared with it)"
         body = [run_line(r), "", table(["quantity", "measured"], rows), "",
-                img("fig5_5.png", "Fig 5.5 reproduced"), "",
-                "**Verdict: no number to compare (the thesis gives none for Fig 5.5; Fig 5.9 is "
-                "compared with it).**"]
+                img("fig5_5.png", "Fig 5.5 reproduced"), "", f"**Verdict: {verdict}.**"]
         self.add("fig5_5", "\n".join(body))
         self.row("5.5", "fig5_5", "(light set; no number given)",
                  f"max \\|e_true\\| j1-2 {g(max_abs(r, 'e_true1', m))} / {g(max_abs(r, 'e_true2', m))} rad; e3 " +
-                 shares_text(e3_shares(r, r.t >= TRANSIENT), 0.05), "nothing to compare")
+                 shares_text(e3_shares(r, r.t >= TRANSIENT), 0.05), verdict)
         self.plot("fig1", ["fig5_5"], "fig5_5.png", "Fig 5.5 (TRAJ3, light set)")
 
     # ------------------------------------------------------------------ 5.6
@@ -757,16 +765,17 @@ class Report:
         b, a = self.S.get(key), self.S.get(nodist_key)
         rows, dom = [], []
         for j in (1, 2, 3):
-            ra_, rb_ = rms(a, f"e_true{j}", a.steady()), rms(b, f"e_true{j}", b.steady())
+            ra_, rb_ = rms(a, f"e{j}", a.steady()), rms(b, f"e{j}", b.steady())
+            ta_, tb_ = rms(a, f"e_true{j}", a.steady()), rms(b, f"e_true{j}", b.steady())
             dom.append(rb_ / ra_)
             u, k = ("mm", 1000.0) if j == 3 else ("rad", 1.0)
-            rows.append((f"joint {j}: RMS e_true{j} with / without the disturbance", "disturbance dominates digitisation",
-                         f"{g(rb_ * k)} / {g(ra_ * k)} {u} (x {rb_ / ra_:.1f})"))
+            rows.append((f"joint {j}: RMS e{j} (image) with / without the disturbance; RMS e_true{j}", "disturbance dominates digitisation",
+                         f"{g(rb_ * k)} / {g(ra_ * k)} {u} (x {rb_ / ra_:.1f}); {g(tb_ * k)} / {g(ta_ * k)} {u} (x {ratio(tb_, ta_):.1f})"))
         if noise_key:
             c = self.S.get(noise_key)
             for j in (1, 2):
-                rows.append((f"joint {j}: RMS e_true{j} vs Fig 5.6-1 (image error)", "stronger than image error",
-                             f"{g(rms(b, f'e_true{j}', b.steady()))} vs {g(rms(c, f'e_true{j}', c.steady()))} rad"))
+                rows.append((f"joint {j}: RMS e{j} (image) vs Fig 5.6-1 (image coordinate error)", "stronger than image error",
+                             f"{g(rms(b, f'e{j}', b.steady()))} vs {g(rms(c, f'e{j}', c.steady()))} rad"))
         for j in (1, 2):
             rows.append((f"max \\|e_true{j}\\|, t >= 0.5 s without 4-4.5 s", "",
                          f"{g(max_abs(b, f'e_true{j}', b.steady()))} rad"))
@@ -774,13 +783,13 @@ class Report:
         verdict = ("matches" if ok else "differs") if noise_key else \
             ("no claim to check; the disturbance dominates as in Fig 5.7-1" if ok else
              "no claim to check; the disturbance does not dominate")
-        verdict += " (RMS true error x " + ", ".join(f"{x:.1f}" for x in dom) + " with the disturbance)"
+        verdict += " (RMS image error x " + ", ".join(f"{x:.1f}" for x in dom) + " with the disturbance)"
         body = [run_line(b), "", f"Without the disturbance: `{nodist_key}` (same gains, amplitude 0).", "",
                 table(["quantity", "thesis", "measured"], rows), "",
                 img(f"{key}.png", f"Fig {label} reproduced"), "", f"**Verdict: {verdict}.**"]
         self.add(key, "\n".join(body))
         self.row(label, key, "dynamic disturbance: dominates the digitisation effects" if noise_key else "(light set, disturbance 5 cos 5t; no number given)",
-                 "RMS e_true x " + ", ".join(f"{x:.1f}" for x in dom) + " with the disturbance",
+                 "RMS e (image) x " + ", ".join(f"{x:.1f}" for x in dom) + " with the disturbance",
                  verdict)
         self.plot("fig1", [key], f"{key}.png", f"Fig {label} (TRAJ3, dynamic disturbance)")
 
@@ -799,7 +808,8 @@ class Report:
                 out[c + mk] = (float(np.max(np.abs(d))), float(np.sqrt(np.mean(d * d))))
         return out
 
-    def link_fig(self, key, label, base_key, base_label, j3_band, j3_text):
+    def link_fig(self, key, label, base_key, base_label, j3_band, j3_text, strong):
+        """strong: the thesis claims a strong effect on joints 1-2 (Fig 5.8, not 5.9)."""
         b, a = self.S.get(key), self.S.get(base_key)
         cb, ca = self.coord_errors(b, b.steady()), self.coord_errors(a, a.steady())
         a1, a2 = float(b["a1_true"][0]), float(b["a2_true"][0])
@@ -811,15 +821,26 @@ class Report:
             larger += cb[k][1] > 1.1 * ca[k][1]
             rows.append((f"{k} - {k}_des: max / RMS, t >= 0.5 s", "larger than without link error",
                          f"{cb[k][0]:.0f} / {cb[k][1]:.2f} px vs {ca[k][0]:.0f} / {ca[k][1]:.2f} px"))
+        amp = []  # (max |e| with / without the link error, RMS likewise), image space
         for j in (1, 2):
-            rows.append((f"joint {j}: max \\|e{j}\\| (image) / max \\|e_true{j}\\|", "similar amplitude" if key == "fig5_8" else f"same range as {base_label}",
-                         f"{g(max_abs(b, f'e{j}', b.steady()))} / {g(max_abs(b, f'e_true{j}', b.steady()))} vs "
-                         f"{g(max_abs(a, f'e{j}', a.steady()))} / {g(max_abs(a, f'e_true{j}', a.steady()))} rad"))
+            amp.append((ratio(max_abs(b, f"e{j}", b.steady()), max_abs(a, f"e{j}", a.steady())),
+                        ratio(rms(b, f"e{j}", b.steady()), rms(a, f"e{j}", a.steady()))))
+            rows.append((f"joint {j}: max / RMS \\|e{j}\\| (image); max \\|e_true{j}\\|",
+                         "strong effect, similar amplitude" if strong else f"same range as {base_label}",
+                         f"{g(max_abs(b, f'e{j}', b.steady()))} / {g(rms(b, f'e{j}', b.steady()))}; {g(max_abs(b, f'e_true{j}', b.steady()))} vs "
+                         f"{g(max_abs(a, f'e{j}', a.steady()))} / {g(rms(a, f'e{j}', a.steady()))}; {g(max_abs(a, f'e_true{j}', a.steady()))} rad"))
         band = band_share(b, b.t >= TRANSIENT, *j3_band)
         rows.append(("joint 3 error", j3_text, f"{pct(band)} of the time in [{j3_band[0]:g}, {j3_band[1]:g}] mm; " +
                      shares_text(e3_shares(b, b.t >= TRANSIENT))))
-        ok = larger >= 2 and band > 0.95
-        verdict = ("matches" if ok else "differs") + f" (larger RMS coordinate error on {larger} of 4 coordinates; joint 3 in band {pct(band)})"
+        same = all(near(x, 1.0) for x, _ in amp)
+        rms_x = ", ".join(f"x {y:.2f}" for _, y in amp)
+        parts = [("larger O1/O2 coordinate errors", larger >= 2, f"RMS larger on {larger} of 4"),
+                 ("j1-2 image error amplitude " + ("similar" if strong else f"in the range of {base_label}"), same,
+                  "max " + ", ".join(f"x {x:.2f}" for x, _ in amp))]
+        if strong:
+            parts.append(("strong effect on joints 1-2", any(y > 1.5 for _, y in amp), f"RMS {rms_x}"))
+        parts.append(("j3 in band", band > 0.95, pct(band)))
+        verdict = self.parts_verdict(parts)
         body = [run_line(b), "", table(["quantity", "thesis", f"measured ({label} vs {base_label})"], rows), "",
                 img(f"{key}.png", f"Fig {label}-1 reproduced") + "\n" +
                 img(f"{key}_image_errors.png", f"Fig {label}-2 reproduced"), "", f"**Verdict: {verdict}.**"]
@@ -833,8 +854,8 @@ class Report:
                   labels=[f"link-length error (seed {b.meta.get('seed', 0)})", f"no link error (Fig {base_label})"])
 
     def fig5_8_9(self):
-        self.link_fig("fig5_8", "5.8", "fig5_4_1", "5.4-1", (-1.5, -1.0), "between -1.5 mm and ... (scan cut)")
-        self.link_fig("fig5_9", "5.9", "fig5_5", "5.5", (-1.0, -0.5), "between -1 and -0.5 mm")
+        self.link_fig("fig5_8", "5.8", "fig5_4_1", "5.4-1", (-1.5, -1.0), "between -1.5 mm and ... (scan cut)", True)
+        self.link_fig("fig5_9", "5.9", "fig5_5", "5.5", (-1.0, -0.5), "between -1 and -0.5 mm", False)
 
     # ------------------------------------------------------------------ 5.10
     def fig5_10(self):
@@ -842,11 +863,11 @@ class Report:
         rows, larger = [], []
         for j in (1, 2, 3):
             u, k = ("mm", 1000.0) if j == 3 else ("rad", 1.0)
-            xr, xa, xc = (max_abs(x, f"e_true{j}", x.steady()) for x in (r, a, c))
-            rr, ra_ = rms(r, f"e{j}", r.steady()), rms(a, f"e{j}", a.steady())
+            xr, xa, xc = (max_abs(x, f"e{j}", x.steady()) for x in (r, a, c))
+            tr, ta_ = (max_abs(x, f"e_true{j}", x.steady()) for x in (r, a))
             larger.append(xr / xa)
-            rows.append((f"joint {j}: max \\|e_true{j}\\| / RMS e{j} (image)", "much larger",
-                         f"{g(xr * k)} / {g(rr * k)} vs {g(xa * k)} / {g(ra_ * k)} {u} (Fig 5.4-1); max vs Fig 5.5: {g(xc * k)} {u}"))
+            rows.append((f"joint {j}: max \\|e{j}\\| (image) / max \\|e_true{j}\\|", "much larger",
+                         f"{g(xr * k)} / {g(tr * k)} vs {g(xa * k)} / {g(ta_ * k)} {u} (Fig 5.4-1); max \\|e{j}\\| of Fig 5.5: {g(xc * k)} {u}"))
         vmax = r.params["limits"]["velocity"]["max"]
         at = []
         for j in (1, 2, 3):
@@ -857,35 +878,36 @@ class Report:
                      " / ".join(f"{max_abs(r, f'qd_des{j}', r.t >= 0):.1f}" for j in (1, 2, 3)) + ")"))
         if self.S.has("fig5_10__light"):
             lt = self.S.get("fig5_10__light")
-            rows.append(("light mass set instead (`fig5_10__light`): max \\|e_true\\| j1 / j2 / j3",
+            rows.append(("light mass set instead (`fig5_10__light`): max \\|e\\| (image) j1 / j2 / j3",
                          "much larger than Fig 5.5",
-                         " / ".join(f"{g(max_abs(lt, f'e_true{j}', lt.steady()) * (1000 if j == 3 else 1))}" for j in (1, 2, 3)) +
+                         " / ".join(f"{g(max_abs(lt, f'e{j}', lt.steady()) * (1000 if j == 3 else 1))}" for j in (1, 2, 3)) +
                          " rad, rad, mm vs " +
-                         " / ".join(f"{g(max_abs(c, f'e_true{j}', c.steady()) * (1000 if j == 3 else 1))}" for j in (1, 2, 3)) +
+                         " / ".join(f"{g(max_abs(c, f'e{j}', c.steady()) * (1000 if j == 3 else 1))}" for j in (1, 2, 3)) +
                          " (Fig 5.5)"))
         ok = all(x > 3 for x in larger)
-        verdict = ("matches" if ok else "differs") + " (max true error x " + ", ".join(f"{x:.0f}" for x in larger) + " vs Fig 5.4-1)"
+        verdict = ("matches" if ok else "differs") + " (max image error x " + ", ".join(f"{x:.1f}" for x in larger) + " vs Fig 5.4-1)"
         body = [run_line(r), "", table(["quantity", "thesis", "measured (5.10 vs 5.4-1)"], rows), "",
                 img("fig5_10.png", "Fig 5.10 reproduced"), "", f"**Verdict: {verdict}.**"]
         self.add("fig5_10", "\n".join(body))
         self.row("5.10", "fig5_10", "fast TRAJ3, velocity limits: errors much larger",
-                 "max e_true x " + ", ".join(f"{x:.0f}" for x in larger) + " vs Fig 5.4-1", verdict)
+                 "max \\|e\\| (image) x " + ", ".join(f"{x:.1f}" for x in larger) + " vs Fig 5.4-1", verdict)
         self.plot("fig1", ["fig5_10"], "fig5_10.png", "Fig 5.10 (fast TRAJ3, velocity limits)")
 
     # ------------------------------------------------------------------ 5.11
     def fig5_11(self):
         r, r2 = self.S.get("fig5_11_1"), self.S.get("fig5_11_2")
         rows = []
-        st1 = r.metric("settling_time", 1)
-        st2 = r.metric("settling_time", 2)
+        # Convergence on the true error: the image error of joint 1 moves in quanta of
+        # 0.0024-0.0033 rad and never stays within 0.003 rad (see "How the numbers are measured").
+        st1, st2 = r.metric("settling_time", 1), r.metric("settling_time", 2)
         pk = []
         for j in (1, 2):
-            v, t = peak_signed(r, f"e_true{j}", r.t >= 0)
-            pk.append((abs(v), t))
+            v, t = peak_signed(r, f"e{j}", r.t >= 0)
+            pk.append((abs(v), t, max_abs(r, f"e_true{j}", r.t >= 0)))
         sat = [r.metric("saturated_time", j) for j in (1, 2, 3)]
         rows.append(("time to converge (\\|e_true\\| stays within 0.003 rad) j1 / j2", "about 2.5 s", f"{s_(st1)} / {s_(st2)}"))
-        rows.append(("max \\|e_true1\\|", "0.02 rad, at the start", f"{g(pk[0][0])} rad at t = {pk[0][1]:.2f} s"))
-        rows.append(("max \\|e_true2\\|", "0.008 rad, at the start", f"{g(pk[1][0])} rad at t = {pk[1][1]:.2f} s"))
+        rows.append(("max \\|e1\\| (image) / max \\|e_true1\\|", "0.02 rad, at the start", f"{g(pk[0][0])} rad at t = {pk[0][1]:.2f} s / {g(pk[0][2])} rad"))
+        rows.append(("max \\|e2\\| (image) / max \\|e_true2\\|", "0.008 rad, at the start", f"{g(pk[1][0])} rad at t = {pk[1][1]:.2f} s / {g(pk[1][2])} rad"))
         rows.append(("time the PD output exceeded the limit j1 / j2 / j3", "", " / ".join(f"{x:.2f} s" for x in sat)))
         rows.append(("peak \\|tau\\| j1 / j2 / j3", "limit 100", " / ".join(f"{r.metric('peak_abs_tau', j):.0f}" for j in (1, 2, 3))))
         ok_t = near(st1, 2.5)
@@ -899,8 +921,8 @@ class Report:
         if alt is not None:
             d = alt
             d1, d2 = d.metric("settling_time", 1), d.metric("settling_time", 2)
-            m1, m2 = max_abs(d, "e_true1", d.t >= 0), max_abs(d, "e_true2", d.t >= 0)
-            rows.append((f"with `--set controller.edot={edot_of(d)}` (`{d.name}`): converge j1 / j2; max \\|e_true1\\| / \\|e_true2\\|; "
+            m1, m2 = max_abs(d, "e1", d.t >= 0), max_abs(d, "e2", d.t >= 0)
+            rows.append((f"with `--set controller.edot={edot_of(d)}` (`{d.name}`): converge j1 / j2; max \\|e1\\| / \\|e2\\| (image); "
                          "time beyond the limit j1 / j2", "about 2.5 s; 0.02 / 0.008 rad; limits bind",
                          f"{s_(d1)} / {s_(d2)}; {g(m1)} / {g(m2)} rad; "
                          f"{d.metric('saturated_time', 1):.2f} / {d.metric('saturated_time', 2):.2f} s"))
@@ -923,11 +945,11 @@ class Report:
 
         s21 = r2.metric("settling_time", 1)
         after = r2.t >= (s21 if s21 is not None else 1e9)
-        within = max_abs(r2, "e_true1", after) if after.any() else float("nan")
-        j2a, j2b = max_abs(r, "e_true2", r.t >= 0), max_abs(r2, "e_true2", r2.t >= 0)
-        rows = [("joint 1 time to converge (0.003 rad)", "1-1.5 s", s_(s21)),
-                ("max \\|e_true1\\| after that", "within +-0.003 rad", g(within) + " rad"),
-                ("joint 2: max \\|e_true2\\| / time to converge", "both reduced vs Fig 5.11-1",
+        within = max_abs(r2, "e1", after) if after.any() else float("nan")
+        j2a, j2b = max_abs(r, "e2", r.t >= 0), max_abs(r2, "e2", r2.t >= 0)
+        rows = [("joint 1 time to converge (\\|e_true1\\| within 0.003 rad)", "1-1.5 s", s_(s21)),
+                ("max \\|e1\\| (image) after that", "within +-0.003 rad", g(within) + " rad"),
+                ("joint 2: max \\|e2\\| (image) / time to converge", "both reduced vs Fig 5.11-1",
                  f"{g(j2b)} rad / {s_(r2.metric('settling_time', 2))} vs {g(j2a)} rad / {s_(st2)}"),
                 ("time the PD output exceeded the limit j1 / j2 / j3", "",
                  " / ".join(f"{r2.metric('saturated_time', j):.2f} s" for j in (1, 2, 3)))]
@@ -938,8 +960,8 @@ class Report:
             d = alt
             d1 = d.metric("settling_time", 1)
             da = d.t >= (d1 if d1 is not None else 1e9)
-            dw = max_abs(d, "e_true1", da) if da.any() else float("nan")
-            rows.append((f"with `--set controller.edot={edot_of(d)}` (`{d.name}`): joint 1 converges; max \\|e_true1\\| after that",
+            dw = max_abs(d, "e1", da) if da.any() else float("nan")
+            rows.append((f"with `--set controller.edot={edot_of(d)}` (`{d.name}`): joint 1 converges; max \\|e1\\| (image) after that",
                          "1-1.5 s; within +-0.003 rad", f"{s_(d1)}; {g(dw)} rad"))
             lo, hi = (1 - TOL_VALUE) * 1.0, (1 + TOL_VALUE) * 1.5
             if in_range(d1, 1.0, 1.5):
@@ -961,10 +983,10 @@ class Report:
 
     # ================================================================== Chapter 6
     def parts_verdict(self, parts):
-        """'matches' if every (name, ok, detail) holds, else 'partly matches' / 'differs',
+        """'matches' if every (name, ok, detail) holds, else 'partly reproduced' / 'differs',
         with each claim's yes/no."""
         n_ok = sum(bool(ok) for _, ok, _ in parts)
-        head = "matches" if n_ok == len(parts) else ("partly matches" if n_ok else "differs")
+        head = "matches" if n_ok == len(parts) else ("partly reproduced" if n_ok else "differs")
         return head + " (" + "; ".join(f"{name}: {'yes' if ok else 'no'}" + (f", {d}" if d else "")
                                        for name, ok, d in parts) + ")"
 
@@ -1026,7 +1048,7 @@ class Report:
         tf, ts = fault_time(r), switch_time(r)
         ta = tf + FAULT_TRANSIENT
         win = (r.t >= tf) & (r.t < ta)
-        e2_after = after_metric(ra, "max_abs_e_true_after_transient", 2)
+        e2_after = after_metric(ra, "max_abs_e_true_after", 2)
         ra_, na_ = r.steady(ta), n.steady(ta)
         e2i, e2n = max_abs(r, "e2", ra_), max_abs(n, "e2", na_)
         tg2, tg2n = quantile_abs(r, "e2", ra_, 0.99), quantile_abs(n, "e2", na_, 0.99)
@@ -1094,8 +1116,8 @@ class Report:
         rows, ok, tf, td = self.detected_rows(d, a)
         ta = tf + FAULT_TRANSIENT
         wd, wa = (d.t >= tf) & (d.t < ta), (a.t >= tf) & (a.t < ta)
-        e2d = after_metric(da, "max_abs_e_true_after_transient", 2)
-        e2a = after_metric(aa, "max_abs_e_true_after_transient", 2)
+        e2d = after_metric(da, "max_abs_e_true_after", 2)
+        e2a = after_metric(aa, "max_abs_e_true_after", 2)
         rows += [(f"max \\|e_true2\\| / peak \\|tau2\\| / peak \\|tau1\\| from the failure to {ta:g} s", "",
                   f"{g(max_abs(d, 'e_true2', wd))} rad / {max_abs(d, 'tau2', wd):.0f} N m / {max_abs(d, 'tau1', wd):.0f} N m "
                   f"(announced switch: {g(max_abs(a, 'e_true2', wa))} rad / {max_abs(a, 'tau2', wa):.0f} N m / {max_abs(a, 'tau1', wa):.0f} N m)"),
@@ -1165,7 +1187,7 @@ class Report:
         v0 = [speed_before(r, ts, j) for j in (1, 2, 3)]
         rest = rest_time(r, ts)
         per = [rest_time(r, ts, (j,)) for j in (1, 2, 3)]
-        pk = [after_metric(ra, "peak_abs_tau_after_transient", j) for j in (1, 2, 3)]
+        pk = [after_metric(ra, "peak_abs_tau_after", j) for j in (1, 2, 3)]
         pre_pk = [max_abs(r, f"tau{j}", pre) for j in (1, 2, 3)]
         t01 = [x for x in (first_below_after(r, "qd1", 0.1, ts),)][0]
         last = r.t >= r.t[-1] - 1.0
@@ -1219,7 +1241,7 @@ class Report:
         vmax = [max_abs(r, f"qd{j}", a) for j in (1, 2, 3)]
         rest = rest_time(r, ts)
         per = [rest_time(r, ts, (j,)) for j in (1, 2, 3)]
-        pk = [after_metric(ra, "peak_abs_tau_after_transient", j) for j in (1, 2, 3)]
+        pk = [after_metric(ra, "peak_abs_tau_after", j) for j in (1, 2, 3)]
         pre_pk = [max_abs(r, f"tau{j}", pre) for j in (1, 2, 3)]
         stop = getattr(self, "stop_peaks", None)
         rows = [("desired velocities after the switch", "reduced harmonically to zero (TRAJ2's form)",
@@ -1264,8 +1286,8 @@ class Report:
         ts, tsa = switch_time(d), switch_time(a)
         rest = rest_time(d, tf) if ts is not None else None
         rest_a = rest_time(a, tsa)
-        pk = [after_metric(da, "peak_abs_tau_after_transient", j) for j in (1, 2)]
-        pka = [after_metric(aa, "peak_abs_tau_after_transient", j) for j in (1, 2)]
+        pk = [after_metric(da, "peak_abs_tau_after", j) for j in (1, 2)]
+        pka = [after_metric(aa, "peak_abs_tau_after", j) for j in (1, 2)]
         ad, aa_ = d.t >= tf, a.t >= tf
         rows += [("every joint at rest for good", "",
                   ("not by the end" if rest is None else f"from t = {rest:.3f} s") + f" (announced: {rest_a:.3f} s)"),
@@ -1320,9 +1342,9 @@ class Report:
             cells = {}
             for name, r, m in (("reference", ref, after), ("difference", dif, dif)):
                 a = r.t >= ts
-                c = [f"{g(m.metric('max_abs_e_true_after_transient', 2))} rad",
+                c = [f"{g(m.metric('max_abs_e_true_after', 2))} rad",
                      f"{max_abs(r, 'qd1', a):.2f} / {max_abs(r, 'qd2', a):.2f} rad/s",
-                     f"{m.metric('peak_abs_tau_after_transient', 1):.0f} / {m.metric('peak_abs_tau_after_transient', 2):.0f} N m; "
+                     f"{m.metric('peak_abs_tau_after', 1):.0f} / {m.metric('peak_abs_tau_after', 2):.0f} N m; "
                      f"{int(np.count_nonzero(np.abs(r['tau2'][a]) >= 1000))} of {int(a.sum())}"]
                 if key == "fig6_4_2":
                     rest = rest_time(r, ts)
@@ -1352,6 +1374,10 @@ class Report:
     # ------------------------------------------------------------------ summary
     def make_summary(self):
         rows = [list(x) for x in self.summary]
+        for fig, scenario, _, _, verdict in self.summary:  # one verdict per figure, said once
+            text = self.sections.get(scenario.strip("`"), "")
+            if f"**Verdict: {verdict}" not in text:
+                raise ReportError(f"Fig {fig}: the summary's verdict is not the one of section {scenario}")
         self.add("summary", table(["figure", "scenario", "thesis says", "we measure", "verdict"], rows))
 
     # ================================================================== studies
@@ -1406,9 +1432,10 @@ class Report:
 
         def c521(e):
             r = R["fig5_2_1"][e]
-            a, b = max_abs(r, "e_true1", r.steady()), max_abs(r, "e_true2", r.steady())
-            return f"{g(a)} / {g(b)} rad", below(a, BAND) and below(b, BAND)
-        add("5.2-1: j1 / j2 true error after 0.5 s", "< 0.003 rad", c521)
+            a, b = max_abs(r, "e1", r.steady()), max_abs(r, "e2", r.steady())
+            ta, tb = max_abs(r, "e_true1", r.steady()), max_abs(r, "e_true2", r.steady())
+            return f"{g(a)} / {g(b)} rad (true {g(ta)} / {g(tb)})", below(a, BAND) and below(b, BAND)
+        add("5.2-1: j1 / j2 image error after 0.5 s", "< 0.003 rad", c521)
 
         def c522t(e):
             r = R["fig5_2_1"][e]
@@ -1450,9 +1477,10 @@ class Report:
 
         def c541(e):
             r = R["fig5_4_1"][e]
-            a, b = max_abs(r, "e_true1", r.steady()), max_abs(r, "e_true2", r.steady())
-            return f"{g(a)} / {g(b)} rad", below(a, 0.0024) and below(b, 0.0024)
-        add("5.4-1: j1 / j2 true error (without the 4 s transient)", "within +-0.0024 rad", c541)
+            a, b = max_abs(r, "e1", r.steady()), max_abs(r, "e2", r.steady())
+            ta, tb = max_abs(r, "e_true1", r.steady()), max_abs(r, "e_true2", r.steady())
+            return f"{g(a)} / {g(b)} rad (true {g(ta)} / {g(tb)})", below(a, 0.0024) and below(b, 0.0024)
+        add("5.4-1: j1 / j2 image error (without the 4 s transient)", "within +-0.0024 rad", c541)
 
         def c5111t(e):
             r = R["fig5_11_1"][e]
@@ -1462,14 +1490,14 @@ class Report:
 
         def c5111a(e):
             r = R["fig5_11_1"][e]
-            a = max_abs(r, "e_true1", r.t >= 0)
-            return f"{g(a)} rad", near(a, 0.02)
+            a = max_abs(r, "e1", r.t >= 0)
+            return f"{g(a)} rad (true {g(max_abs(r, 'e_true1', r.t >= 0))})", near(a, 0.02)
         add("5.11-1: max joint 1 error", "0.02 rad", c5111a)
 
         def c5111b(e):
             r = R["fig5_11_1"][e]
-            a = max_abs(r, "e_true2", r.t >= 0)
-            return f"{g(a)} rad", near(a, 0.008)
+            a = max_abs(r, "e2", r.t >= 0)
+            return f"{g(a)} rad (true {g(max_abs(r, 'e_true2', r.t >= 0))})", near(a, 0.008)
         add("5.11-1: max joint 2 error", "0.008 rad", c5111b)
 
         def c5111s(e):

@@ -3,7 +3,7 @@
 # Usage: test_python_scripts.sh SOURCE_DIR. Runs under every python3 found: the first on PATH
 # (it may lack matplotlib) and Debian's /usr/bin/python3.
 set -u
-src=$1
+src=$(cd "$1" && pwd) || { echo "FAIL: $1: no such folder"; echo "0 passed, 1 failed"; exit 1; }
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 fails=0; passes=0
 ok()  { passes=$((passes + 1)); }

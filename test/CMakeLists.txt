@@ -22,3 +22,7 @@ target_compile_definitions(vservo-tests PRIVATE VSERVO_SOURCE_DIR="${PROJECT_SOU
 # The binary itself, end to end.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vservo-sim>
          ${PROJECT_SOURCE_DIR})
+
+# The Python scripts import without side effects, and say so in one line without matplotlib.
+add_test(NAME python_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_python_scripts.sh
+         ${PROJECT_SOURCE_DIR})

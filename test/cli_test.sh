@@ -101,5 +101,86 @@ err=$("$sim" run "$src/scenarios/traj3.yaml" --snapshot t=soon --out "$work/vid/
 
 "$sim" validate "$src/scenarios/traj2.yaml" >/dev/null && ok || bad "validate"
 
+# Hardening (issue 9). Command-line mistakes: exit 2, one line, the program's own form.
+check_cli() {  # expected-substring args...
+  local want=$1; shift
+  local err; err=$("$sim" "$@" 2>&1 >/dev/null); local rc=$?
+  [ $rc -eq 2 ] || { bad "$*: exit $rc, want 2 ($err)"; return; }
+  [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] && [[ $err == "vservo-sim: error: "* ]] ||
+    { bad "$*: not one 'vservo-sim: error:' line: $err"; return; }
+  [[ $err == *"$want"* ]] || { bad "$*: '$err' lacks '$want'"; return; }
+  ok
+}
+check_cli "--seeds 0: expected a whole number >= 1" sweep "$src/scenarios/traj3.yaml" --seeds 0 --out "$work/s0"
+check_cli "--seeds" sweep "$src/scenarios/traj3.yaml" --seeds abc
+check_cli "--jobs -1: expected 0 (all cores) to 4096" sweep "$src/scenarios/traj3.yaml" --jobs -1
+check_cli "--bogus" run "$src/scenarios/traj3.yaml" --bogus
+check_cli "subcommand" 
+check_cli "scenario is required" run
+check_cli "empty value" run "$src/scenarios/traj3.yaml" --set simulation.step= --out "$work/e.csv"
+check_cli "would overwrite its own .json sidecar" run "$src/scenarios/traj3.yaml" --out "$work/x.json"
+check_cli "use a .mp4, .avi or .mkv" run "$src/scenarios/traj3.yaml" --video "$work/v.webm" --out "$work/v.csv"
+[ ! -e "$work/x.json" ] && [ ! -e "$work/v.csv" ] && ok || bad "a refused command line wrote files"
+"$sim" --help | grep -q "4 the modelled system failed" && ok || bad "--help lacks the exit codes"
+
+# No user text reaches a shell: quotes, ;, $() and spaces in every name ffmpeg is given.
+inj="o'q\"; touch PWNED1; \$(touch PWNED2) s"; mkdir -p "$work/$inj"
+(cd "$work" && "$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.1 -q \
+  --out "$inj/a'b; \$(touch PWNED3) \`touch PWNED4\`.csv" --snapshot t=0.05 \
+  --video "$inj/v'\$(touch PWNED5); x.mp4") && ok || bad "run with a hostile output name"
+[ -z "$(ls "$work" | grep -x "PWNED[0-9]")" ] && ok || bad "a name ran a command: $(ls "$work" | grep -x "PWNED[0-9]")"
+[ "$(ls "$work/$inj" | wc -l)" -eq 4 ] && ok || bad "hostile names: outputs $(ls "$work/$inj")"
+
+# Outputs: a snapshot after the end warns; non-files are never replaced; reasons are named.
+err=$("$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.1 -q --out "$work/sn/x.csv" --snapshot t=9 2>&1); rc=$?
+[ $rc -eq 0 ] && [[ $err == "vservo-sim: warning: --snapshot t=9: after the run's last row"* ]] && ok ||
+  bad "snapshot past the end: rc $rc '$err'"
+err=$("$sim" run "$src/scenarios/traj3.yaml" -q --out /dev/null 2>&1); rc=$?
+[ $rc -eq 1 ] && [ -c /dev/null ] && [[ $err == *"not a regular file"* ]] && ok || bad "--out /dev/null: rc $rc '$err'"
+err=$("$sim" run "$src/scenarios/traj3.yaml" -q --out "$work" 2>&1); rc=$?
+[ $rc -eq 1 ] && [[ $err == *"is a directory, not replaced" ]] && ok || bad "--out DIR: rc $rc '$err'"
+long=$(printf 'n%.0s' $(seq 300))
+err=$("$sim" run "$src/scenarios/traj3.yaml" -q --out "$work/$long.csv" 2>&1); rc=$?
+[ $rc -eq 1 ] && [[ $err == *"file name too long"* ]] && ok || bad "long name: rc $rc '$err'"
+if [ "$(id -u)" -eq 0 ] && mkdir -p "$work/full" && mount -t tmpfs -o size=200k tmpfs "$work/full" 2>/dev/null; then
+  err=$("$sim" run "$src/scenarios/traj3.yaml" -q --set simulation.duration=2 --out "$work/full/x.csv" 2>&1); rc=$?
+  [ $rc -eq 1 ] && [[ $err == *"no space left on device"* ]] && [ -z "$(ls -A "$work/full")" ] && ok ||
+    bad "disk full: rc $rc '$err', left $(ls -A "$work/full")"
+  umount "$work/full"
+else
+  echo "note: disk-full check skipped (needs root and tmpfs)"
+fi
+
+# A run reproduces from its sidecar and from `config`: the same CSV bytes.
+"$sim" run "$src/scenarios/fig5_6_1.yaml" --set simulation.duration=0.5 -q --out "$work/re/a.csv" &&
+  "$sim" run "$work/re/a.json" -q --out "$work/re/b.csv" &&
+  "$sim" config "$src/scenarios/fig5_6_1.yaml" --set simulation.duration=0.5 > "$work/re/r.yaml" &&
+  "$sim" run "$work/re/r.yaml" -q --out "$work/re/c.csv" && ok || bad "re-run from the sidecar or config"
+cmp -s "$work/re/a.csv" "$work/re/b.csv" && cmp -s "$work/re/a.csv" "$work/re/c.csv" && ok || bad "re-runs differ"
+
+# A run-time failure of the modelled system: exit 4, the reason, the sidecar kept.
+err=$("$sim" run "$src/scenarios/traj3_rendered.yaml" -q --set 'initial.q=[0,0,0.9]' --out "$work/lost.csv" 2>&1); rc=$?
+[ $rc -eq 4 ] && [[ $err == *"mark ring not found"* ]] && [ -f "$work/lost.json" ] &&
+  grep -q '"failed": true' "$work/lost.json" && ok || bad "model failure: rc $rc '$err'"
+
+# The sweep summary is RFC 4180: a value with a comma or a quote stays one field.
+printf 'scenario: %s\nset: [simulation.duration=0.01]\naxes:\n  - key: description\n    values: ["a,b", "say \\"hi\\"", plain]\n' \
+  "$src/scenarios/traj3.yaml" > "$work/quote_sweep.yaml"
+"$sim" sweep "$work/quote_sweep.yaml" --out "$work/qs" -q && ok || bad "sweep with commas in values"
+python3 - "$work/qs/summary.csv" <<'PY' && ok || bad "summary.csv is not RFC 4180"
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+assert all(len(r) == len(rows[0]) for r in rows), [len(r) for r in rows]
+assert [r[1] for r in rows[1:]] == ["a,b", 'say "hi"', "plain"], rows
+PY
+
+# Stale temporary files of a killed run go the next time the program writes there.
+mkdir -p "$work/stale"
+"$sim" run "$src/scenarios/traj3.yaml" --out "$work/stale/x.csv" -q --set simulation.duration=1000 &
+pid=$!; sleep 0.3; kill -9 $pid; wait $pid 2>/dev/null
+[ -n "$(ls -A "$work/stale")" ] && ok || bad "kill -9 left no temporary file (test setup)"
+"$sim" run "$src/scenarios/traj3.yaml" --out "$work/stale/y.csv" -q --set simulation.duration=0.1
+[ "$(ls -A "$work/stale")" = "$(printf 'y.csv\ny.json')" ] && ok || bad "stale files kept: $(ls -A "$work/stale")"
+
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]

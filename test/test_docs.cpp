@@ -68,3 +68,36 @@ TEST_CASE("every scenario key is documented in the schema page", "[docs]") {
     }
   }
 }
+
+namespace {
+
+std::string source_file(const std::string& rel) {
+  std::ifstream in(std::string(VSERVO_SOURCE_DIR) + "/" + rel);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The words of `NAME=( ... )` in a bash script, or of "LABEL: `...`" in the README.
+std::vector<std::string> words_after(const std::string& text, const std::string& open, char close) {
+  const auto at = text.find(open);
+  if (at == std::string::npos) return {};
+  const auto start = at + open.size();
+  std::istringstream is(text.substr(start, text.find(close, start) - start));
+  std::vector<std::string> w;
+  for (std::string s; is >> s;) w.push_back(s);
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("the README lists exactly the packages scripts/setup.sh installs", "[docs]") {
+  const std::string setup = source_file("scripts/setup.sh"), readme = source_file("README.md");
+  for (const auto& [array, label] : {std::pair{"run_packages=(", "Run packages: `"},
+                                     std::pair{"all_packages=(", "Packages added by `--all`: `"}}) {
+    INFO(label);
+    const auto script = words_after(setup, array, ')');
+    CHECK(script.size() >= 5);
+    CHECK(words_after(readme, label, '`') == script);
+  }
+}

@@ -20,20 +20,7 @@ using vservo::test::shipped;
 using vservo::cfg::ConfigError;
 
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("vservo-test-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::filesystem::path write(const std::string& name, const std::string& text) const {
-    const auto p = path / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-};
+using vservo::test::TempDir;
 
 }  // namespace
 

@@ -128,15 +128,20 @@ inj="o'q\"; touch PWNED1; \$(touch PWNED2) s"; mkdir -p "$work/$inj"
 (cd "$work" && "$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.1 -q \
   --out "$inj/a'b; \$(touch PWNED3) \`touch PWNED4\`.csv" --snapshot t=0.05 \
   --video "$inj/v'\$(touch PWNED5); x.mp4") && ok || bad "run with a hostile output name"
+# Crafted for a command line that quotes with '...': closes the quote, runs, reopens.
+(cd "$work" && "$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.1 -q \
+  --out "$work/inj2/x.csv" --video "v'; touch PWNED6; echo '.mp4" --snapshot t=0) 2>/dev/null
 [ -z "$(ls "$work" | grep -x "PWNED[0-9]")" ] && ok || bad "a name ran a command: $(ls "$work" | grep -x "PWNED[0-9]")"
-[ "$(ls "$work/$inj" | wc -l)" -eq 4 ] && ok || bad "hostile names: outputs $(ls "$work/$inj")"
+[ "$(ls "$work/$inj" | wc -l)" -eq 4 ] && [ -f "$work/v'; touch PWNED6; echo '.mp4" ] && ok ||
+  bad "hostile names: outputs $(ls "$work/$inj")"
 
 # Outputs: a snapshot after the end warns; non-files are never replaced; reasons are named.
 err=$("$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.1 -q --out "$work/sn/x.csv" --snapshot t=9 2>&1); rc=$?
 [ $rc -eq 0 ] && [[ $err == "vservo-sim: warning: --snapshot t=9: after the run's last row"* ]] && ok ||
   bad "snapshot past the end: rc $rc '$err'"
-err=$("$sim" run "$src/scenarios/traj3.yaml" -q --out /dev/null 2>&1); rc=$?
-[ $rc -eq 1 ] && [ -c /dev/null ] && [[ $err == *"not a regular file"* ]] && ok || bad "--out /dev/null: rc $rc '$err'"
+mkfifo "$work/fifo.csv"  # a node of our own: a device would do, but a bug here would replace it
+err=$("$sim" run "$src/scenarios/traj3.yaml" -q --out "$work/fifo.csv" 2>&1); rc=$?
+[ $rc -eq 1 ] && [ -p "$work/fifo.csv" ] && [[ $err == *"not a regular file"* ]] && ok || bad "--out FIFO: rc $rc '$err'"
 err=$("$sim" run "$src/scenarios/traj3.yaml" -q --out "$work" 2>&1); rc=$?
 [ $rc -eq 1 ] && [[ $err == *"is a directory, not replaced" ]] && ok || bad "--out DIR: rc $rc '$err'"
 long=$(printf 'n%.0s' $(seq 300))

@@ -239,12 +239,14 @@ TEST_CASE("output files never replace what is not a regular file", "[hardening][
   fs::create_directories(dir.path / "d.csv");
   CHECK_THROWS_WITH(vservo::AtomicFile(dir.path / "d.csv"),
                     (dir.path / "d.csv").string() + ": is a directory, not replaced");
-  CHECK_THROWS_WITH(vservo::AtomicFile("/dev/null"),
-                    "/dev/null: is not a regular file (a device, FIFO or socket), not replaced");
+  // A FIFO of our own stands for any node (a device): a bug here must not replace a real one.
+  const fs::path fifo = dir.path / "fifo.csv";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(vservo::AtomicFile(fifo),
+                    fifo.string() + ": is not a regular file (a device, FIFO or socket), not replaced");
   CHECK(read(target) == "keep me\n");
-  struct stat st {};
-  REQUIRE(::stat("/dev/null", &st) == 0);
-  CHECK(S_ISCHR(st.st_mode));
+  CHECK(fs::is_symlink(link));
+  CHECK(fs::is_fifo(fifo));
 }
 
 TEST_CASE("the temporary file is new, private to the run and in the target's folder", "[hardening][output]") {

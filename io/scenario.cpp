@@ -654,6 +654,8 @@ YAML::Node to_yaml(const nlohmann::json& j) {
   } else if (j.is_array()) {
     n = YAML::Node(YAML::NodeType::Sequence);
     for (const auto& v : j) n.push_back(to_yaml(v));
+    if (std::none_of(j.begin(), j.end(), [](const nlohmann::json& v) { return v.is_structured(); }))
+      n.SetStyle(YAML::EmitterStyle::Flow);  // [1, 2, 3], as the scenarios write vectors
   } else if (j.is_string()) {
     n = j.get<std::string>();
   } else if (!j.is_null()) {

@@ -52,15 +52,13 @@ nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::s
   };
 }
 
-namespace {
-std::string dump(const nlohmann::json& j) {
+std::string json_text(const nlohmann::json& j) {
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
-}  // namespace
 
 void write_sidecar(const std::string& path, const nlohmann::json& j) {
   AtomicFile f(path);
-  f.write(dump(j));
+  f.write(json_text(j));
   f.commit();
 }
 
@@ -72,7 +70,7 @@ std::string sidecar_path(const std::string& csv) {
 
 void publish_run(CsvWriter& csv, const nlohmann::json& sidecar) {
   AtomicFile side(sidecar_path(csv.file().path().string()));
-  side.write(dump(sidecar));
+  side.write(json_text(sidecar));
   csv.finish();
   publish_together(side, csv.file());
 }

@@ -18,6 +18,9 @@ nlohmann::json metrics_json(const RunResult& r);
 nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::string& csv_path,
                             long rows);
 
+// Indented JSON and a newline; bytes that are not UTF-8 (a path) become U+FFFD, not an error.
+std::string json_text(const nlohmann::json& j);
+
 // Written atomically to `path`.
 void write_sidecar(const std::string& path, const nlohmann::json& j);
 

@@ -412,7 +412,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
     if (a != b) bad(dir.string(), "holds a different sweep (manifest.json differs): cannot resume");
   } else {
     AtomicFile f(manifest);
-    f.write(man.dump(2) + "\n");
+    f.write(json_text(man));
     f.commit();
   }
 
@@ -605,7 +605,7 @@ long merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::fil
   m["scenario"] = scenario_path;
   m["shard"] = "1/1";
   AtomicFile mf(out / "manifest.json");
-  mf.write(m.dump(2) + "\n");
+  mf.write(json_text(m));
   mf.commit();
   write_sorted(out / "summary.csv", header, rows);
   write_sorted(out / "timing.csv", "run,wall_time_s\n", timing_rows);

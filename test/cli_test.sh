@@ -179,6 +179,14 @@ assert all(len(r) == len(rows[0]) for r in rows), [len(r) for r in rows]
 assert [r[1] for r in rows[1:]] == ["a,b", 'say "hi"', "plain"], rows
 PY
 
+# Threads the process may not have: a sweep goes on with those it got (here 400 MB of address
+# space hold a few 8 MB thread stacks, not 64). Sanitizers reserve terabytes: not under them.
+if [ -z "${VSERVO_SANITIZED:-}" ]; then
+  (ulimit -v 400000; "$sim" sweep "$src/scenarios/traj3.yaml" --set simulation.duration=0.01 --seeds 40 \
+     --jobs 64 --out "$work/nothreads" -q) && [ "$(wc -l < "$work/nothreads/summary.csv")" -eq 41 ] && ok ||
+    bad "sweep without its threads"
+fi
+
 # Stale temporary files of a killed run go the next time the program writes there.
 mkdir -p "$work/stale"
 "$sim" run "$src/scenarios/traj3.yaml" --out "$work/stale/x.csv" -q --set simulation.duration=1000 &

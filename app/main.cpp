@@ -200,8 +200,9 @@ struct SweepArgs {
 
 int cmd_sweep(const SweepArgs& a, bool seeds_given) {
   using vservo::cfg::ConfigError;
-  if (seeds_given && a.seeds < 1)
-    throw ConfigError("--seeds " + std::to_string(a.seeds) + ": expected a whole number >= 1");
+  if (seeds_given && (a.seeds < 1 || a.seeds > vservo::kMaxSeeds))
+    throw ConfigError("--seeds " + std::to_string(a.seeds) + ": expected a whole number in [1, " +
+                      std::to_string(vservo::kMaxSeeds) + "]");
   constexpr long kMaxJobs = 4096;
   if (a.jobs < 0 || a.jobs > kMaxJobs)
     throw ConfigError("--jobs " + std::to_string(a.jobs) + ": expected 0 (all cores) to " +

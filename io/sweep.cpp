@@ -59,9 +59,9 @@ std::vector<std::string> range_values(double start, double stop, double step,
     bad(where, "the step must be non-zero and lead from start to stop");
   const double n = (stop - start) / step;
   constexpr double kLandsOnStop = 1e-9;  // relative slack for the last value
-  const long count = static_cast<long>(std::floor(n + kLandsOnStop)) + 1;
   constexpr long kMaxValues = 1000000;
-  if (count > kMaxValues) bad(where, "more than a million values");
+  if (!(n < static_cast<double>(kMaxValues))) bad(where, "more than a million values");
+  const long count = static_cast<long>(std::floor(n + kLandsOnStop)) + 1;
   std::vector<std::string> out;
   for (long i = 0; i < count; ++i) {
     // 12 significant digits: 0.1 + 2 x 0.1 is 0.3 here, not 0.30000000000000004
@@ -276,8 +276,8 @@ SweepSpec load_sweep_file(const std::filesystem::path& file) {
     } else if (key == "seeds") {
       double v = 0;
       if (value.kind != cfg::Node::Kind::scalar || !to_double(value.scalar, v) || v < 1 ||
-          v != std::floor(v))
-        cfg::fail(value, key, "expected a whole number >= 1");
+          v != std::floor(v) || v > static_cast<double>(kMaxSeeds))
+        cfg::fail(value, key, "expected a whole number in [1, " + std::to_string(kMaxSeeds) + "]");
       sp.seeds = static_cast<long>(v);
     } else if (key == "axes") {
       need(value, key, cfg::Node::Kind::sequence, "a list of axes");
@@ -328,10 +328,11 @@ std::uint64_t sweep_seed(std::uint64_t base, long k) {
 }
 
 Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
-  if (spec_.seeds < 1) bad("--seeds " + std::to_string(spec_.seeds), "expected >= 1");
-  cfg::Node root = cfg::load_file(spec_.scenario);
-  for (const auto& s : spec_.sets) cfg::apply_override(root, s);
-  const Scenario base = decode_scenario(root, spec_.scenario);
+  if (spec_.seeds < 1 || spec_.seeds > kMaxSeeds)
+    bad("--seeds " + std::to_string(spec_.seeds), "expected 1 to " + std::to_string(kMaxSeeds));
+  root_ = cfg::load_file(spec_.scenario);
+  for (const auto& s : spec_.sets) cfg::apply_override(root_, s);
+  const Scenario base = decode_scenario(root_, spec_.scenario);
   base_seed_ = base.model.seed;
   base_parameters_ = base.resolved;
   for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
@@ -343,11 +344,16 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
       if (spec_.axes[j].key == a.key) bad(a.flag, "'" + a.key + "' is already an axis (" + spec_.axes[j].flag + ")");
   }
 
-  long points = 1;
-  for (const auto& a : spec_.axes) points *= static_cast<long>(a.values.size());
-  total_ = points * spec_.seeds;
-  for (long i = 0; i < total_; ++i) {
-    if (i % spec_.shards != spec_.shard - 1) continue;
+  // The product in double first: it may be past any integer.
+  double total = static_cast<double>(spec_.seeds);
+  for (const auto& a : spec_.axes) total *= static_cast<double>(a.values.size());
+  constexpr double kMaxRuns = 1e15;  // all shards
+  if (total > kMaxRuns) bad("sweep " + spec_.scenario, "more than 10^15 runs in all");
+  if (total / spec_.shards > static_cast<double>(kMaxShardRuns))
+    bad("sweep " + spec_.scenario, "more than " + std::to_string(kMaxShardRuns) +
+                                       " runs in one shard: split it with --shard K/N");
+  total_ = static_cast<long>(total);
+  for (long i = spec_.shard - 1; i < total_; i += spec_.shards) {
     SweepRun run;
     run.index = i;
     run.seed_index = i % spec_.seeds;
@@ -358,19 +364,24 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
       run.values[a] = spec_.axes[a].values[static_cast<std::size_t>(point % n)];
       point /= n;
     }
-    cfg::Node tree = root;
-    for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
-      const std::string& flag = spec_.axes[a].flag;
-      const std::string word = flag.substr(0, flag.find(' '));
-      cfg::apply_override(tree, spec_.axes[a].key + "=" + run.values[a],
-                          word.rfind("--", 0) == 0 ? word : flag + ": axis");
-    }
-    Scenario sc = decode_scenario(tree, spec_.scenario);
     run.seed = sweep_seed(base.model.seed, run.seed_index);
-    sc.model.seed = run.seed;
     runs_.push_back(std::move(run));
-    scenarios_.push_back(std::move(sc));
+    scenario_of(runs_.size() - 1);  // decoded now: a bad value stops the sweep before it starts
   }
+}
+
+Scenario Sweep::scenario_of(std::size_t i) const {
+  const SweepRun& run = runs_[i];
+  cfg::Node tree = root_;
+  for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
+    const std::string& flag = spec_.axes[a].flag;
+    const std::string word = flag.substr(0, flag.find(' '));
+    cfg::apply_override(tree, spec_.axes[a].key + "=" + run.values[a],
+                        word.rfind("--", 0) == 0 ? word : flag + ": axis");
+  }
+  Scenario sc = decode_scenario(tree, spec_.scenario);
+  sc.model.seed = run.seed;
+  return sc;
 }
 
 std::vector<std::string> Sweep::header() const {
@@ -451,7 +462,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
       if (k >= pending.size()) return;
       const std::size_t i = pending[k];
       const SweepRun& run = sweep.runs()[i];
-      const Scenario& sc = sweep.scenario_of(i);
+      const Scenario sc = sweep.scenario_of(i);
       try {
         const auto r0 = std::chrono::steady_clock::now();
         RunResult r;

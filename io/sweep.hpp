@@ -22,6 +22,9 @@ struct SweepAxis {
   std::string flag;                 // how the user gave it ("--grid", "--range", a file:line)
 };
 
+inline constexpr long kMaxSeeds = 1'000'000'000;        // per grid point
+inline constexpr long kMaxShardRuns = 10'000'000;       // runs one invocation lists
+
 struct SweepSpec {
   std::string scenario;               // scenario file
   std::vector<std::string> sets;      // base overrides, applied before the axes
@@ -63,7 +66,8 @@ class Sweep {
   const SweepSpec& spec() const { return spec_; }
   long total_runs() const { return total_; }           // all shards
   const std::vector<SweepRun>& runs() const { return runs_; }  // this shard's
-  const Scenario& scenario_of(std::size_t i) const { return scenarios_[i]; }
+  // The i-th run of this shard, decoded (on demand: a sweep holds one tree, not every run).
+  Scenario scenario_of(std::size_t i) const;
   std::uint64_t base_seed() const { return base_seed_; }
   const nlohmann::json& base_parameters() const { return base_parameters_; }
 
@@ -76,7 +80,7 @@ class Sweep {
   std::uint64_t base_seed_ = 0;
   nlohmann::json base_parameters_;
   std::vector<SweepRun> runs_;
-  std::vector<Scenario> scenarios_;
+  cfg::Node root_;  // the scenario with its includes and the sweep's --set
 };
 
 struct SweepProgress {

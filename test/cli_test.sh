@@ -111,7 +111,7 @@ check_cli() {  # expected-substring args...
   [[ $err == *"$want"* ]] || { bad "$*: '$err' lacks '$want'"; return; }
   ok
 }
-check_cli "--seeds 0: expected a whole number >= 1" sweep "$src/scenarios/traj3.yaml" --seeds 0 --out "$work/s0"
+check_cli "--seeds 0: expected a whole number in [1, 1000000000]" sweep "$src/scenarios/traj3.yaml" --seeds 0 --out "$work/s0"
 check_cli "--seeds" sweep "$src/scenarios/traj3.yaml" --seeds abc
 check_cli "--jobs -1: expected 0 (all cores) to 4096" sweep "$src/scenarios/traj3.yaml" --jobs -1
 check_cli "--bogus" run "$src/scenarios/traj3.yaml" --bogus

@@ -368,3 +368,17 @@ TEST_CASE("a damaged sweep journal or manifest is named, not a library message",
                     (out / "manifest.json").string() +
                         ": not a vservo-sim sweep manifest (damaged or foreign): cannot use this folder");
 }
+
+TEST_CASE("sweep sizes are checked before anything is counted in an integer", "[hardening][sweep]") {
+  CHECK_THROWS_WITH(vservo::parse_range("controller.kp.0=0:1e300:1e-300"),
+                    "--range controller.kp.0=0:1e300:1e-300: more than a million values");
+  vservo::SweepSpec sp;
+  sp.scenario = std::string(VSERVO_SOURCE_DIR) + "/scenarios/traj3.yaml";
+  sp.axes = {vservo::parse_range("controller.kp.0=1:1000000:1"), vservo::parse_range("controller.kd.0=1:1000000:1")};
+  CHECK_THROWS_WITH(vservo::Sweep(sp), Catch::EndsWith("more than 10000000 runs in one shard: split it with --shard K/N"));
+  sp.seeds = vservo::kMaxSeeds;
+  sp.shards = 1000000;
+  CHECK_THROWS_WITH(vservo::Sweep(sp), Catch::EndsWith("more than 10^15 runs in all"));
+  sp.seeds = vservo::kMaxSeeds + 1;
+  CHECK_THROWS_WITH(vservo::Sweep(sp), Catch::EndsWith("expected 1 to 1000000000"));
+}

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -99,5 +100,22 @@ TEST_CASE("the README lists exactly the packages scripts/setup.sh installs", "[d
     const auto script = words_after(setup, array, ')');
     CHECK(script.size() >= 5);
     CHECK(words_after(readme, label, '`') == script);
+  }
+}
+
+TEST_CASE("the docs stand on the repository alone", "[docs]") {
+  namespace fs = std::filesystem;
+  const fs::path root = VSERVO_SOURCE_DIR;
+  std::vector<fs::path> files = {root / "README.md"};
+  for (const char* dir : {"docs", "configs", "scenarios", "scripts", "sim", "io", "app", "vision", "test"})
+    for (const auto& e : fs::recursive_directory_iterator(root / dir))
+      if (e.is_regular_file() && e.path().extension() != ".png" && e.path().filename() != "test_docs.cpp")
+        files.push_back(e.path());
+  CHECK(files.size() > 50);
+  for (const auto& f : files) {
+    const std::string text = source_file(fs::relative(f, root).string());
+    INFO(f);
+    CHECK(text.find("model-notes") == std::string::npos);
+    CHECK(text.find("../shared") == std::string::npos);
   }
 }

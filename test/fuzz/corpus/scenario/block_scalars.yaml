@@ -1,0 +1,6 @@
+name: |
+  multi
+  line
+description: >
+  folded
+  text

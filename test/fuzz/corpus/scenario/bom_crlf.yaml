@@ -1,0 +1,2 @@
+﻿name: bom
+seed: 2

@@ -1,0 +1,28 @@
+robot:
+  link_lengths: [0.425, 0.375]
+  base_height: 0.877
+  stroke: [0.0, 0.2]
+  masses: [10.0, 5.0, 2.5]
+  friction: [0.15, 0.15, 2.5]
+  friction_enabled: true
+  gravity: 9.81
+cameras:
+  overhead:
+    pixel_size: 0.001
+    center: [1024, 1024]
+    rounding: nearest
+  side: {pixel_size: 0.0005, center: 0, rounding: nearest}
+controller:
+  kp: [15000, 15000, 20000]
+  kd: [10, 10, 100]
+  edot: reference
+simulation: {step: 0.0001, duration: 8.0, integrator: semi_implicit_euler}
+output: {log_every: 8}
+metrics: {transient: 0.5}
+name: fig5_10
+description: 'Fig 5.10: fast TRAJ3, velocity limits'
+trajectory: {type: traj3, angular_velocity: 4.71238898038469, z_velocity: 1.0}
+limits:
+  velocity:
+    enabled: true
+    max: [6, 6, 1.5]

@@ -1,0 +1,27 @@
+robot:
+  link_lengths: [0.425, 0.375]
+  base_height: 0.877
+  stroke: [0.0, 0.2]
+  masses: [1.0, 0.8, 0.5]
+  friction: [0.2, 0.2, 0.8]
+  friction_enabled: true
+  gravity: 9.81
+cameras:
+  overhead:
+    pixel_size: 0.001
+    center: [1024, 1024]
+    rounding: nearest
+  side: {pixel_size: 0.0005, center: 0, rounding: nearest}
+controller:
+  kp: [600, 600, 6000]
+  kd: [60, 50, 100]
+  edot: reference
+simulation: {step: 0.0001, duration: 8.0, integrator: semi_implicit_euler}
+output: {log_every: 8}
+metrics: {transient: 0.5}
+name: fig5_6_2
+description: 'Fig 5.6-2: TRAJ3, light set, image coordinate error'
+trajectory: {type: traj3, angular_velocity: 1.5707963267948966, z_velocity: 0.1}
+seed: 1
+errors:
+  image_noise: {enabled: true, unit: px, max: 0.5}

@@ -1,0 +1,1 @@
+{scenario: ../fig5_6_1.yaml, seeds: 200}

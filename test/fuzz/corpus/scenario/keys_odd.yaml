@@ -1,0 +1,6 @@
+? [complex, key]
+: value
+? {a: b}
+: c
+"": empty
+~: null key

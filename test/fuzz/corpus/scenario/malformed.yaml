@@ -1,0 +1,2 @@
+controller: {kp: [1, 2,
+  kd: "unterminated

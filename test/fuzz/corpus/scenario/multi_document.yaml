@@ -1,0 +1,4 @@
+name: first
+---
+name: second
+...

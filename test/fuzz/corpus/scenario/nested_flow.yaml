@@ -1,0 +1,1 @@
+{cameras: {overhead: {pixel_size: 0.002, center: [1024, 1024], rounding: floor}, side: {pixel_size: 0.0005}}, faults: [{joint: 2, time: 1, mode: bias, value: 0.01}, {joint: 3, mode: dropout, probability: 0.25}], recovery: {policy: partial, trigger: detection}, detection: {enabled: true, samples: 3}}

@@ -1,0 +1,3 @@
+name: "café ÿþ"
+description: "Ã( í €"
+ï»¿seed: 1

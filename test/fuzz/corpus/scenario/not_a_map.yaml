@@ -1,0 +1,2 @@
+--- !!str
+"just a string"

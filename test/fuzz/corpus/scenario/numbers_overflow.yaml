@@ -1,0 +1,2 @@
+seed: 1e400
+simulation: {duration: 1e309}

@@ -1,0 +1,3 @@
+seed: |
+  not
+  a number

@@ -1,0 +1,1 @@
+cameras: {render: {overhead_size: [1e300, 2048]}}

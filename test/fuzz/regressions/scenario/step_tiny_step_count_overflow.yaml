@@ -1,0 +1,1 @@
+simulation: {step: 1e-300}

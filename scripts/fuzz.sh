@@ -31,6 +31,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 failed=()
 for h in scenario set; do
+  rm -rf "build-fuzz/artifacts/$h"  # only this run's findings
   mkdir -p "$scratch/$h" "build-fuzz/artifacts/$h"
   cp -R test/fuzz/corpus/$h/. "$scratch/$h/"
   log=build-fuzz/fuzz-$h.log

@@ -1,13 +1,14 @@
 // Replays saved inputs through a harness without libFuzzer (GCC builds, ctest):
 //   fuzz-replay-NAME PATH...   every regular file under each PATH (recursively, sorted).
 // Each input runs in a child process, so one crash does not hide the inputs after it; the
-// child's memory and time are capped, so an input that explodes fails instead of swapping.
-#include <sys/resource.h>
+// child is killed past 2 GiB resident or 30 s, so an input that explodes fails instead of
+// swapping.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -16,28 +17,25 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
-#if defined(__SANITIZE_ADDRESS__)
-#define VSERVO_REPLAY_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define VSERVO_REPLAY_ASAN 1
-#endif
-#endif
-
-#ifdef VSERVO_REPLAY_ASAN
-// ASan reserves terabytes of address space, so RLIMIT_AS cannot cap it: its own RSS watch can.
-extern "C" const char* __asan_default_options() { return "hard_rss_limit_mb=2048"; }
-#endif
-
 namespace {
 namespace fs = std::filesystem;
 
-constexpr unsigned kSecondsPerInput = 60;
-constexpr rlim_t kMemoryBytes = rlim_t{2} << 30;
+constexpr long kMemoryMiB = 2048;
+constexpr auto kTimeLimit = std::chrono::seconds(30);
+
+// Resident memory of a process; the parent watches it because no rlimit can cap a child
+// under ASan (its shadow reserves terabytes of address space).
+long resident_mib(pid_t pid) {
+  std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
+  long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * sysconf(_SC_PAGESIZE) / (1L << 20);
+}
 
 int run_one(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -49,22 +47,29 @@ int run_one(const fs::path& file) {
     return 1;
   }
   if (pid == 0) {
-#ifndef VSERVO_REPLAY_ASAN
-    const rlimit mem{kMemoryBytes, kMemoryBytes};
-    setrlimit(RLIMIT_AS, &mem);
-#endif
-    alarm(kSecondsPerInput);
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     std::fflush(nullptr);
     _exit(0);
   }
+  const auto start = std::chrono::steady_clock::now();
+  const char* killed = nullptr;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  using std::chrono::microseconds;
+  for (microseconds poll(200);; poll = std::min(poll * 2, microseconds(50'000))) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) {
+      std::perror("waitpid");
+      return 1;
+    }
+    if (!killed && resident_mib(pid) > kMemoryMiB) killed = "out of memory";
+    if (!killed && std::chrono::steady_clock::now() - start > kTimeLimit) killed = "timeout";
+    if (killed) kill(pid, SIGKILL);
+    std::this_thread::sleep_for(poll);
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return 0;
   if (WIFSIGNALED(status))
-    std::printf("FAIL %s: %s\n", file.c_str(),
-                WTERMSIG(status) == SIGALRM ? "timeout" : strsignal(WTERMSIG(status)));
+    std::printf("FAIL %s: %s\n", file.c_str(), killed ? killed : strsignal(WTERMSIG(status)));
   else
     std::printf("FAIL %s: exit code %d\n", file.c_str(), WEXITSTATUS(status));
   return 1;

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds everything with GCC's AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/
+# (tests included, the benchmark left out) and runs the whole ctest suite under them: any
+# memory error, leak or undefined behaviour fails its test.
+# Usage: scripts/sanitize.sh [CTEST ARGS...]   e.g. -E fuzz_regressions, -R cli
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+flags="-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all"
+flags+=" -fno-omit-frame-pointer -O1 -g"
+cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=g++ -DCMAKE_BUILD_TYPE=Debug \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON >/dev/null
+start=$SECONDS
+cmake --build build-asan -j"$(nproc)" >&2
+built=$SECONDS
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+rc=0
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@" || rc=$?
+echo "sanitize: build $((built - start)) s, tests $((SECONDS - built)) s"
+exit "$rc"

@@ -50,6 +50,7 @@ target_link_libraries(vservo-sim PRIVATE vservo::io CLI11::CLI11 vservo_warnings
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(test)
+  add_subdirectory(test/fuzz)
 endif()
 
 find_package(benchmark QUIET)

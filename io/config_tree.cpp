@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -10,10 +11,18 @@
 #include <charconv>
 #include <cstring>
 #include <numeric>
+#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
 namespace vservo::cfg {
+
+Node::Node() = default;
+Node::Node(const Node&) = default;
+Node::Node(Node&&) noexcept = default;
+Node& Node::operator=(const Node&) = default;
+Node& Node::operator=(Node&&) noexcept = default;
+Node::~Node() = default;
 
 const Node* Node::find(std::string_view key) const {
   for (const auto& [k, v] : map)
@@ -34,8 +43,8 @@ void fail(const Node& at, std::string_view path, std::string_view message) {
   throw ConfigError(msg);
 }
 
-std::string printable(std::string_view text) {
-  constexpr std::size_t kShown = 60;
+std::string printable(std::string_view text, std::size_t max) {
+  const std::size_t kShown = max;
   std::string out;
   std::size_t i = 0;
   for (; i < text.size() && i < kShown; ++i) {
@@ -90,6 +99,22 @@ void check_utf8(std::string_view s, const std::string& origin) {
     i += len;
   }
 }
+
+// Where each document of a YAML stream starts; nothing else is kept.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& m) override { marks.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 class Converter {
  public:
@@ -186,8 +211,8 @@ Node load_recursive(const std::filesystem::path& path, LoadContext& ctx, const N
   // An include's failure to open names the include line too: the file alone does not say
   // who asked for it.
   const auto refuse = [&](const std::string& why) {
-    if (asked_by) fail(*asked_by, "include", printable(name) + ": " + why);
-    throw ConfigError(name + ": " + why);
+    if (asked_by) fail(*asked_by, "include", printable(name, 4096) + ": " + why);
+    throw ConfigError(printable(name, 4096) + ": " + why);
   };
   if (std::find(ctx.stack.begin(), ctx.stack.end(), name) != ctx.stack.end())
     refuse("include cycle");
@@ -238,32 +263,37 @@ Node load_recursive(const std::filesystem::path& path, LoadContext& ctx, const N
 std::string read_input_file(const std::filesystem::path& path) {
   std::string text;
   if (const std::string why = try_read(path, text); !why.empty())
-    throw ConfigError(path.string() + ": " + why);
+    throw ConfigError(printable(path.string(), 4096) + ": " + why);
   return text;
 }
 
-Node parse_text(const std::string& text, const std::string& origin) {
+Node parse_text(const std::string& text, const std::string& name) {
+  const std::string origin = printable(name, 4096);  // a file name may hold a line break
   if (text.size() > kLimits.file_bytes)
     fail_at(origin, 0, "larger than " + std::to_string(kLimits.file_bytes >> 20) + " MiB (the limit)");
   check_utf8(text, origin);
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    // yaml-cpp 0.7's LoadAll never ends on some inputs ("!,": the parser makes no progress
+    // after the first document); the events of at most two documents are asked for instead.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    for (int k = 0; k < 2 && parser.HandleNextDocument(starts); ++k) {
+    }
+    if (starts.marks.size() > 1) {
+      const YAML::Mark& second = starts.marks[1];
+      if (second.pos <= starts.marks[0].pos) fail_at(origin, second.line + 1, "malformed YAML");
+      fail_at(origin, second.line + 1, "a second YAML document ('---'): a scenario is one document");
+    }
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    fail_at(origin, e.mark.line + 1, "malformed YAML: " + e.msg);
-  }
-  if (docs.size() > 1)
-    fail_at(origin, docs[1].Mark().line + 1,
-            "a second YAML document ('---'): a scenario is one document");
-  if (docs.empty()) {
-    Node n;
-    n.file = origin;
-    return n;
+    fail_at(origin, e.mark.line + 1, "malformed YAML: " + printable(e.msg, 200));
   }
   try {
-    return Converter(origin)(docs[0], 0);
+    return Converter(origin)(doc, 0);
   } catch (const YAML::Exception& e) {
-    fail_at(origin, e.mark.line + 1, "malformed YAML: " + e.msg);
+    fail_at(origin, e.mark.line + 1, "malformed YAML: " + printable(e.msg, 200));
   }
 }
 

@@ -38,6 +38,15 @@ struct Node {
   std::string file;  // where it was written: a path, or "--set ..." for an override
   int line = 0;      // 1-based; 0 when there is no line
 
+  // Declared here, defaulted in the .cpp: Clang needs Node complete before pair<string, Node>
+  // is instantiated.
+  Node();
+  Node(const Node&);
+  Node(Node&&) noexcept;
+  Node& operator=(const Node&);
+  Node& operator=(Node&&) noexcept;
+  ~Node();
+
   const Node* find(std::string_view key) const;
   Node* find(std::string_view key);
   std::string where() const;  // "FILE:LINE" (or "FILE")
@@ -48,7 +57,7 @@ struct Node {
 
 // A user's text as errors show it: control characters escaped, cut at 60 bytes; quote() adds
 // quotes around it.
-std::string printable(std::string_view text);
+std::string printable(std::string_view text, std::size_t max = 60);
 std::string quote(std::string_view text);
 
 // The bytes of a regular file of at most kLimits.file_bytes; anything else (a directory, a

@@ -15,6 +15,7 @@ cmake --build build-asan -j"$(nproc)" >&2
 built=$SECONDS
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export VSERVO_SANITIZED=1  # tests that limit the address space step aside (ASan reserves terabytes)
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 rc=0
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@" || rc=$?

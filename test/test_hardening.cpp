@@ -164,7 +164,9 @@ TEST_CASE("duplicate keys are found among many keys", "[hardening][loader]") {
 
 TEST_CASE("a scenario is one UTF-8 YAML document", "[hardening][loader]") {
   CHECK(error_of("seed: 1\n---\nseed: 2\n") ==
-        "fixture.yaml:3: a second YAML document ('---'): a scenario is one document");
+        "fixture.yaml:2: a second YAML document ('---'): a scenario is one document");
+  // yaml-cpp's LoadAll never returns on this one (found by the fuzzer).
+  CHECK_THAT(error_of("--- !,"), Catch::StartsWith("fixture.yaml:1: "));
   CHECK(error_of("seed: 1\nname: caf\xe9\n") == "fixture.yaml:2: not UTF-8 text (byte 0xe9)");
   CHECK_THAT(error_of("seed: 1\n", {std::string("name=\xff")}), Catch::EndsWith("not UTF-8 text (byte 0xff)"));
   CHECK(error_of("seed: 1\nname: \"a\\nb\"\n").find('\n') == std::string::npos);

@@ -20,16 +20,6 @@ namespace vservo::fuzz {
   std::abort();
 }
 
-// VSERVO_FUZZ_MULTILINE_OK=1 lets multi-line messages pass: while that bug is open it is
-// found in seconds and hides the deeper ones.
-inline bool multiline_ok() {
-  static const bool ok = [] {
-    const char* v = std::getenv("VSERVO_FUZZ_MULTILINE_OK");
-    return v && std::string_view(v) == "1";
-  }();
-  return ok;
-}
-
 inline void check_decoded(const Scenario& sc) {
   if (vservo::step_count(sc.model) <= 0) bug("decoded scenario has no steps", sc.model.name);
 }
@@ -42,7 +32,7 @@ void check_contract(F&& decode) {
   } catch (const cfg::ConfigError& e) {
     const std::string_view msg = e.what();
     if (msg.empty()) bug("ConfigError with an empty message", msg);
-    if (msg.find('\n') != std::string_view::npos && !multiline_ok())
+    if (msg.find('\n') != std::string_view::npos)
       bug("ConfigError message is not one line", msg);
   } catch (const std::exception& e) {
     bug(typeid(e).name(), e.what());

@@ -139,12 +139,13 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
     throw ConfigError((out ? "--out " : "output.file ") + csv +
                       ": the trace would overwrite its own .json sidecar: give the trace another extension (.csv)");
   const std::vector<double> snaps = snapshot_times(view.snapshots);
-  if (!view.video.empty() && !(view.fps > 0 && view.fps <= 1e6))
-    throw ConfigError("--video-fps: expected a number in (0, 1e6]");
-  if (!view.video.empty() && !vservo::video_extension_ok(view.video))
-    throw ConfigError("--video " + view.video + ": use a .mp4, .avi or .mkv file name");
-  if (!view.video.empty() && (same(view.video, csv) || same(view.video, side)))
-    throw ConfigError("--video " + view.video + ": the same file as the trace or its sidecar");
+  if (!view.video.empty()) {
+    if (!(view.fps > 0 && view.fps <= 1e6)) throw ConfigError("--video-fps: expected a number in (0, 1e6]");
+    if (!vservo::video_extension_ok(view.video))
+      throw ConfigError("--video " + view.video + ": use a .mp4, .avi or .mkv file name");
+    if (same(view.video, csv) || same(view.video, side))
+      throw ConfigError("--video " + view.video + ": the same file as the trace or its sidecar");
+  }
   vservo::check_replaceable(csv);
   vservo::check_replaceable(side);
 

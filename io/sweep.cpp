@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <atomic>
 #include <chrono>
@@ -174,8 +175,8 @@ void write_sorted(const std::filesystem::path& path, const std::string& header,
 class Journal {
  public:
   explicit Journal(const std::filesystem::path& p) {
-    fd_ = ::open(p.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
-    if (fd_ < 0) throw std::runtime_error(p.string() + ": cannot open for writing");
+    fd_ = ::open(p.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError(p.string() + ": cannot write (" + reason(errno) + ")");
     path_ = p;
   }
   ~Journal() {
@@ -185,8 +186,9 @@ class Journal {
   Journal& operator=(const Journal&) = delete;
   // One write per line: rows of concurrent runs never interleave, a kill cuts at most one.
   void append(const std::string& line) {
-    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-      throw std::runtime_error(path_.string() + ": write failed");
+    const ssize_t n = ::write(fd_, line.data(), line.size());
+    if (n != static_cast<ssize_t>(line.size()))
+      throw OutputError(path_.string() + ": cannot write (" + reason(n < 0 ? errno : ENOSPC) + ")");
   }
 
  private:

@@ -20,7 +20,7 @@ bool video_extension_ok(const std::filesystem::path& video);
 class RunViewer {
  public:
   // video: "" or FILE.mp4 / FILE.avi; snapshots: times (s) of PNG stills named
-  // STEM_tT.png beside `still_stem`. Throws std::runtime_error if the video cannot be opened.
+  // STEM_tT.png beside `still_stem`. Throws OutputError if the video cannot be started (ffmpeg missing).
   RunViewer(const Scenario& sc, const std::string& video, double video_fps,
             std::vector<double> snapshots, const std::string& still_stem);
   ~RunViewer();

@@ -119,16 +119,22 @@ void AtomicFile::discard() {
   if (!temp_.empty() && !published_) ::unlink(temp_.c_str());
 }
 
-void AtomicFile::write(std::string_view bytes) {
+int write_all(int fd, std::string_view bytes) {
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd_, p, left);
+    const ssize_t n = ::write(fd, p, left);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw OutputError(final_.string() + ": cannot write (" + reason(errno) + ")");
+    if (n < 0) return errno;
     p += n;
     left -= static_cast<std::size_t>(n);
   }
+  return 0;
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (const int err = write_all(fd_, bytes); err != 0)
+    throw OutputError(final_.string() + ": cannot write (" + reason(err) + ")");
 }
 
 void AtomicFile::prepare() {

@@ -52,4 +52,7 @@ void check_replaceable(const std::filesystem::path& path);
 // "no space left on device" for ENOSPC, and so on.
 std::string reason(int err);
 
+// Writes all of `bytes` to `fd` (through EINTR and short writes): 0, or the errno that stopped it.
+int write_all(int fd, std::string_view bytes);
+
 }  // namespace vservo

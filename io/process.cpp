@@ -42,16 +42,7 @@ Subprocess::~Subprocess() {
 }
 
 bool Subprocess::write(std::string_view bytes) {
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(in_, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return false;  // EPIPE (SIGPIPE ignored by the caller): it stopped
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
+  return write_all(in_, bytes) == 0;  // EPIPE (SIGPIPE ignored by the caller): it stopped
 }
 
 int Subprocess::finish() {

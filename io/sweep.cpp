@@ -186,9 +186,8 @@ class Journal {
   Journal& operator=(const Journal&) = delete;
   // One write per line: rows of concurrent runs never interleave, a kill cuts at most one.
   void append(const std::string& line) {
-    const ssize_t n = ::write(fd_, line.data(), line.size());
-    if (n != static_cast<ssize_t>(line.size()))
-      throw OutputError(path_.string() + ": cannot write (" + reason(n < 0 ? errno : ENOSPC) + ")");
+    if (const int err = write_all(fd_, line); err != 0)
+      throw OutputError(path_.string() + ": cannot write (" + reason(err) + ")");
   }
 
  private:

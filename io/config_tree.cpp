@@ -1,5 +1,7 @@
 #include "io/config_tree.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -165,23 +167,17 @@ class Converter {
   std::size_t values_ = 0;
 };
 
-std::string lower_error(int err) {
-  std::string s = std::strerror(err);
-  if (!s.empty()) s[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[0])));
-  return s;
-}
-
 // Why a file cannot be read as input, or "" when it can; fills `text`.
 std::string try_read(const std::filesystem::path& path, std::string& text) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-  if (fd < 0) return "cannot open file (" + lower_error(errno) + ")";
+  if (fd < 0) return "cannot open file (" + reason(errno) + ")";
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
   struct stat st {};
-  if (::fstat(fd, &st) != 0) return "cannot open file (" + lower_error(errno) + ")";
+  if (::fstat(fd, &st) != 0) return "cannot open file (" + reason(errno) + ")";
   if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
   if (!S_ISREG(st.st_mode)) return "is not a regular file (a device, FIFO or socket)";
   const std::size_t limit = kLimits.file_bytes;
@@ -192,7 +188,7 @@ std::string try_read(const std::filesystem::path& path, std::string& text) {
   while (got < text.size()) {
     const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return "cannot read (" + lower_error(errno) + ")";
+    if (n < 0) return "cannot read (" + reason(errno) + ")";
     if (n == 0) break;
     got += static_cast<std::size_t>(n);
   }

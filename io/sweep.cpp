@@ -325,7 +325,8 @@ SweepSpec load_sweep_file(const std::filesystem::path& file) {
 }
 
 std::uint64_t sweep_seed(std::uint64_t base, long k) {
-  return k == 0 ? base : stream_seed(base, static_cast<std::uint64_t>(k)) >> 1;
+  // 53 bits: a seed the loader takes back (`--set seed=S`) and any float64 reader keeps exact.
+  return k == 0 ? base : stream_seed(base, static_cast<std::uint64_t>(k)) >> 11;
 }
 
 Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
@@ -382,6 +383,7 @@ Scenario Sweep::scenario_of(std::size_t i) const {
   }
   Scenario sc = decode_scenario(tree, spec_.scenario);
   sc.model.seed = run.seed;
+  sc.resolved["seed"] = run.seed;  // a kept trace's sidecar reruns this run, not the base seed
   return sc;
 }
 

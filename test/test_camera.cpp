@@ -238,3 +238,52 @@ TEST_CASE("joints recovered along a turning motion stay continuous past plus and
   CHECK(prev[0] == Approx(kEnd).margin(b.q1));
   CHECK(prev[1] == Approx(-0.5 * kEnd).margin(b.q2));
 }
+
+TEST_CASE("each coordinate carries its own noise draw and each camera its own rounding",
+          "[camera]") {
+  // The pose of the hand computation above: x/p = 406.018, 125.596, 751.416, -20.436 and
+  // z/p2 = 1646.6. Noise (px) per coordinate, then rounding: overhead nearest, side floor.
+  const auto o = vservo::forward_kinematics(Robot{}, Vec3(0.3, 0.7, 0.0537));
+  Cameras c = cameras_with(Rounding::nearest);
+  c.side.rounding = Rounding::floor;
+  vservo::ImagePoints n;
+  n.I1 = 0.3, n.J1 = -0.4, n.I2 = -0.6, n.J2 = 0.6, n.K = 0.3;
+  const auto ip = vservo::project(c, o, &n);
+  CHECK(ip.I1 == 512.0 + 406.0);   // 406.318
+  CHECK(ip.J1 == 512.0 + 125.0);   // 125.196
+  CHECK(ip.I2 == 512.0 + 751.0);   // 750.816
+  CHECK(ip.J2 == 512.0 - 20.0);    // -19.836
+  CHECK(ip.K == 1646.0);           // floor(1646.9)
+  const auto clean = vservo::project(c, o);
+  CHECK(clean.K == 1646.0);        // floor(1646.6); nearest would give 1647
+  c.side.rounding = Rounding::nearest;
+  CHECK(vservo::project(c, o).K == 1647.0);
+}
+
+TEST_CASE("the recovered joints do not depend on where the image centres are", "[camera]") {
+  // Moving a camera's centre shifts every coordinate by the same whole number of pixels, so
+  // the joints recovered with that centre are the same numbers, for both joint-2 methods.
+  // Centres off the diagonal (I0 != J0) and a side centre away from 0 catch a coordinate
+  // measured from the wrong centre.
+  const Robot r;
+  std::mt19937_64 rng(kSeed + 2);
+  std::uniform_real_distribution<double> ua(-kPi, kPi), u2(0.2, 2.9), u3(r.q3_min, r.q3_max);
+  for (auto method : {vservo::Joint2From::directions, vservo::Joint2From::inverse_kinematics}) {
+    Cameras base = cameras_with(Rounding::nearest);
+    base.overhead.I0 = base.overhead.J0 = 0.0;
+    base.joint2 = method;
+    Cameras moved = base;
+    moved.overhead.I0 = 300.0;
+    moved.overhead.J0 = -170.0;
+    moved.side.K0 = 45.0;
+    for (int i = 0; i < 200; ++i) {
+      const Vec3 q(ua(rng), u2(rng), u3(rng));
+      const auto o = vservo::forward_kinematics(r, q);
+      const Vec3 a = vservo::joints_from_image(r, base, vservo::project(base, o), q);
+      const Vec3 b = vservo::joints_from_image(r, moved, vservo::project(moved, o), q);
+      REQUIRE(a == b);
+      // And both are the joints, within half a side pixel for q3.
+      REQUIRE(std::abs(b[2] - q[2]) <= 0.5 * base.side.pixel_size + kSlack);
+    }
+  }
+}

@@ -122,9 +122,10 @@ TEST_CASE("without recovery a dead joint-2 sensor loses the robot (Fig 6.3-1)", 
     if (std::abs(row.t - 3.0) < 1e-9) at_3 = e2;
     at_end = e2;
   }
-  CHECK(before < 0.01);
-  CHECK(at_3 > 1.0);
-  CHECK(at_end > 10 * at_3);
+  // Measured: 0.27 mrad before; 34 rad at 3 s and 3000 rad at 8 s, the arm spinning away.
+  CHECK(before < 0.001);
+  CHECK(at_3 > 10.0);
+  CHECK(at_end > 50 * at_3);
 }
 
 TEST_CASE("full recovery by vision completes the task (Fig 6.3-2)", "[faults]") {
@@ -134,7 +135,7 @@ TEST_CASE("full recovery by vision completes the task (Fig 6.3-2)", "[faults]") 
     REQUIRE((row.src2 == vservo::Source::camera) == (row.t >= 1.5));
     if (row.t >= 1.6) worst_after = std::max(worst_after, std::abs(row.q_des[1] - row.q[1]));
   }
-  CHECK(worst_after < 0.01);  // rad, after the switch transient
+  CHECK(worst_after < 0.01);  // rad, after the switch transient (measured 2.6 mrad)
 }
 
 TEST_CASE("partial recovery stops every joint smoothly and holds it (Fig 6.4-2)", "[faults]") {
@@ -152,7 +153,7 @@ TEST_CASE("partial recovery stops every joint smoothly and holds it (Fig 6.4-2)"
       else REQUIRE(std::abs(row.qd_des[i]) < m.faults.recovery.stop_speed[i]);
     }
     // Every joint is at rest, and stays so, once the stop is over plus a settling time.
-    if (row.t >= ts + T + 0.5)
+    if (row.t >= ts + T + 0.5)  // measured 1.2e-4
       for (int i = 0; i < 3; ++i) REQUIRE(std::abs(row.qd[i]) < 0.001);
   }
   CHECK(v0[0] == Approx(4.0));  // the velocity at the switch
@@ -173,7 +174,7 @@ TEST_CASE("an immediate stop on the dead sensor is harsh (Fig 6.4-1)", "[faults]
   CHECK(worst_after(stop) > 4.0 * 1.5);
 }
 
-TEST_CASE("a frozen sensor is detected within 50 ms, and recovery starts then", "[faults]") {
+TEST_CASE("a frozen sensor is detected within 20 ms, and recovery starts then", "[faults]") {
   for (bool noisy : {false, true}) {
     INFO("image noise " << noisy);
     const vservo::Model m = model_of(
@@ -181,15 +182,18 @@ TEST_CASE("a frozen sensor is detected within 50 ms, and recovery starts then", 
         {std::string("errors.image_noise.enabled=") + (noisy ? "true" : "false")});
     vservo::RunResult r;
     const auto rows = trace(m, &r);
+    // Joint 2 turns at 0.82 rad/s at the freeze: the residual passes the 6.8 mrad threshold
+    // after about 8 ms (measured 6.1 ms, 7.8 ms with noise); the exact instant is checked by
+    // the replay of the detector's rule below.
     const double latency = r.metrics.detected[1] - 1.5;
     CHECK(latency > 0.0);
-    CHECK(latency < 0.05);
+    CHECK(latency < 0.02);
     CHECK(r.metrics.false_alarms == 0);
     CHECK(r.metrics.t_switch == r.metrics.detected[1]);
     double worst_after = 0;
     for (const Row& row : rows)
       if (row.t >= 1.6) worst_after = std::max(worst_after, std::abs(row.q_des[1] - row.q[1]));
-    CHECK(worst_after < 0.01);
+    CHECK(worst_after < 0.01);  // measured 2.6 mrad, with noise 2.5
   }
 }
 
@@ -233,6 +237,8 @@ TEST_CASE("bad fault specs are one-line errors naming key and line", "[faults]")
         "fixture.yaml:2: sensors.source[2]: expected one of camera, sensor, got 'eye'");
   CHECK(error_of("faults:\n  - {joint: 2, probability: 1.5}\n") ==
         "fixture.yaml:2: faults[0].probability: expected a number in (0, 1], got 1.5");
+  CHECK(error_of("detection:\n  samples: 0\n") ==
+        "fixture.yaml:2: detection.samples: expected a whole number in [1, 1000000], got 0");
   CHECK(error_of("faults:\n  - {joint: 2, when: 1}\n") ==
         "fixture.yaml:2: faults[0].when: unknown key (valid here: joint, mode, probability, "
         "time, value)");
@@ -259,4 +265,161 @@ TEST_CASE("an immediate stop takes effect in the step of the switch", "[faults]"
   const vservo::Model m = model_of("fig6_4_1.yaml", {"simulation.duration=2.6"});
   for (const Row& r : trace(m))
     if (r.t >= m.faults.recovery.time) REQUIRE(r.qd_des == Vec3::Zero());
+}
+
+namespace {
+
+// The detector's threshold from the geometry of docs/model.md section 9.3, written out here:
+// one overhead coordinate is off by at most d px (0.5 nearest, 1 floor, plus the noise clip),
+// a point by e = sqrt(2) d p1 m; joint 1 turns by asin(e / a1), joint 2 by that plus
+// asin(2 e / a2) (two points on link 2), joint 3 by d2 p2; plus half an encoder count and four
+// sensor sigmas; times the margin 1.25.
+Vec3 expected_threshold(const vservo::Model& m) {
+  const auto& c1 = m.cameras.overhead;
+  const auto& c2 = m.cameras.side;
+  const auto& n = m.errors.image_noise;
+  const double noise1 = n.enabled ? (n.in_pixels ? n.max : n.max / c1.pixel_size) : 0.0;
+  const double noise2 = n.enabled ? (n.in_pixels ? n.max : n.max / c2.pixel_size) : 0.0;
+  const double d1 = (c1.rounding == vservo::Rounding::floor ? 1.0 : 0.5) + noise1;
+  const double d2 = (c2.rounding == vservo::Rounding::floor ? 1.0 : 0.5) + noise2;
+  const double e = std::sqrt(2.0) * d1 * c1.pixel_size;
+  Vec3 b(std::asin(e / m.robot.a1), std::asin(e / m.robot.a1) + std::asin(2 * e / m.robot.a2),
+         d2 * c2.pixel_size);
+  for (int i = 0; i < 3; ++i) {
+    if (m.sensors.resolution[i] > 0) b[i] += 0.5 / m.sensors.resolution[i];
+    b[i] += 4 * m.sensors.noise[i];
+  }
+  return 1.25 * b;
+}
+
+}  // namespace
+
+TEST_CASE("the default detection threshold is 1.25 times the digitisation bound", "[faults]") {
+  // Relative 1e-12: the same few operations in another order, rounding only.
+  constexpr double kRel = 1e-12;
+  const std::vector<std::vector<std::string>> cases = {
+      {},
+      {"cameras.overhead.rounding=floor", "cameras.side.rounding=floor"},
+      {"errors.image_noise.enabled=true", "errors.image_noise.max=0.4"},
+      {"errors.image_noise.enabled=true", "errors.image_noise.unit=m",
+       "errors.image_noise.max=0.0003"},
+      {"cameras.overhead.pixel_size=0.002", "cameras.side.pixel_size=0.0001",
+       "robot.link_lengths=[0.5, 0.3]"},
+      {"sensors.resolution=[1000, 2000, 50000]", "sensors.noise=[1e-4, 2e-4, 1e-5]"},
+  };
+  for (const auto& sets : cases) {
+    const vservo::Model m = model_of("fig6_3_2_detected.yaml", sets);
+    const Vec3 got = vservo::detection_threshold(m), want = expected_threshold(m);
+    INFO("case " << (sets.empty() ? "defaults" : sets.front()) << ": " << got.transpose()
+                 << " vs " << want.transpose());
+    for (int i = 0; i < 3; ++i) CHECK(got[i] == Approx(want[i]).epsilon(kRel));
+  }
+  // The docs' rounded figures for the thesis' cameras: 0.00208 rad, 0.00679 rad, 0.31 mm.
+  const Vec3 t = vservo::detection_threshold(model_of("fig6_3_2_detected.yaml"));
+  CHECK(t[0] == Approx(0.00208).margin(5e-6));
+  CHECK(t[1] == Approx(0.00679).margin(5e-6));
+  CHECK(t[2] == Approx(0.00031).margin(5e-6));
+}
+
+TEST_CASE("a configured threshold replaces the derived one on its own joint only", "[faults]") {
+  const vservo::Model m =
+      model_of("fig6_3_2_detected.yaml", {"detection.threshold=[0.5, 0, 0.002]"});
+  const Vec3 t = vservo::detection_threshold(m), derived = expected_threshold(m);
+  CHECK(t[0] == 0.5);
+  CHECK(t[1] == Approx(derived[1]).epsilon(1e-12));
+  CHECK(t[2] == 0.002);
+}
+
+TEST_CASE("a frozen sensor is declared at the samples-th step above the derived threshold",
+          "[faults]") {
+  // The detector's rule replayed on the trace with the threshold derived above: the first
+  // run of `samples` consecutive steps with |q_sens - q_img| above it ends at the detection.
+  for (int samples : {1, 3, 20}) {
+    const vservo::Model m = model_of("fig6_3_2_detected.yaml",
+                                     {"simulation.duration=1.7", "recovery.policy=none",
+                                      "detection.samples=" + std::to_string(samples)});
+    const double thr = expected_threshold(m)[1];
+    double predicted = -1;
+    int run = 0;
+    const auto r = vservo::run(m, 1, [&](const vservo::State& s) {
+      if (predicted >= 0) return;
+      run = std::abs(s.q_sens[1] - s.q_img[1]) > thr ? run + 1 : 0;
+      if (run == samples) predicted = s.t;
+    });
+    INFO("samples " << samples << ": predicted " << predicted << " s, detected "
+                    << r.metrics.detected[1] << " s");
+    REQUIRE(predicted > 1.5);
+    CHECK(r.metrics.detected[1] == predicted);
+    CHECK(r.metrics.detected[0] < 0);
+    CHECK(r.metrics.detected[2] < 0);
+  }
+}
+
+TEST_CASE("a silent sensor is declared failed after exactly `samples` missing readings",
+          "[faults]") {
+  // A missing reading counts as above the threshold whatever the residual: the k-th step of
+  // silence, k = samples, is the declaration, samples - 1 steps after the fault.
+  for (int samples : {1, 5, 40}) {
+    const vservo::Model m = model_of("fig6_3_1.yaml",
+                                     {"simulation.duration=1.6", "detection.enabled=true",
+                                      "detection.samples=" + std::to_string(samples)});
+    const vservo::RunResult r = vservo::run(m, 1000000, nullptr);
+    const long fault_step = std::lround(1.5 / m.sim.dt);
+    INFO("samples " << samples << ": detected " << r.metrics.detected[1]);
+    CHECK(r.metrics.detected[1] ==
+          static_cast<double>(fault_step + samples - 1) * m.sim.dt);
+    CHECK(r.metrics.false_alarms == 0);
+  }
+}
+
+TEST_CASE("only consecutive samples above the threshold declare a fault", "[faults]") {
+  vservo::Model m = model_of("fig6_3_1.yaml", {"faults=[]", "detection.enabled=true",
+                                               "detection.samples=3"});
+  vservo::State s = vservo::initial_state(m);
+  // Readings equal to the camera's except where missing: missing, missing, present, then
+  // missing three times. Only the third of the last run declares.
+  const bool valid[] = {false, false, true, false, false, false};
+  for (int k = 0; k < 6; ++k) {
+    s.step = k;
+    s.t = k * m.sim.dt;
+    s.q_sens = s.q_img = Vec3(0.1, 0.2, 0.05);
+    for (int i = 0; i < 3; ++i) s.sens_valid[i] = i != 1 || valid[k];
+    vservo::detect_and_switch(m, s);
+    INFO("sample " << k);
+    CHECK(s.over[1] == (k < 2 ? k + 1 : k - 2));
+    CHECK((s.detected[1] >= 0) == (k == 5));
+  }
+  CHECK(s.detected[1] == 5 * m.sim.dt);
+  CHECK(s.false_alarms == 1);  // no fault is configured: the declaration is a false alarm
+  CHECK(s.detected[0] < 0);
+}
+
+TEST_CASE("a threshold below the digitisation error raises one false alarm per joint",
+          "[faults]") {
+  // A healthy run with joint 2's threshold far below its camera error (1e-9 rad vs ~1e-3):
+  // joint 2 alone is declared, within its first samples, and counted as a false alarm.
+  const vservo::Model m =
+      model_of("fig6_3_2_detected.yaml",
+               {"faults=[]", "recovery.policy=none", "simulation.duration=0.5",
+                "detection.threshold=[1, 1e-9, 1]"});
+  const vservo::RunResult r = vservo::run(m, 1000000, nullptr);
+  CHECK(r.metrics.false_alarms == 1);
+  CHECK(r.metrics.detected[0] < 0);
+  CHECK(r.metrics.detected[1] >= 0);
+  CHECK(r.metrics.detected[1] < 0.5);
+  CHECK(r.metrics.detected[2] < 0);
+}
+
+TEST_CASE("recovery moves only the failed joint to the camera", "[faults]") {
+  for (const char* name : {"fig6_3_2.yaml", "fig6_3_2_detected.yaml"}) {
+    INFO(name);
+    const vservo::Model m = model_of(name, {"simulation.duration=1.7"});
+    bool switched = false;
+    vservo::run(m, 1, [&](const vservo::State& s) {
+      REQUIRE(s.source[0] == vservo::Source::sensor);
+      REQUIRE(s.source[2] == vservo::Source::sensor);
+      switched = switched || s.source[1] == vservo::Source::camera;
+    });
+    CHECK(switched);
+  }
 }

@@ -76,3 +76,36 @@ TEST_CASE("a latency beyond the frame ring is a one-line error", "[timing]") {
       vservo::scenario_from_text("cameras:\n  measurement: rendered\n  overhead:\n    center: [512, 512]\n", "f.yaml"),
       Catch::StartsWith("f.yaml:2: cameras.render: ") && Catch::Contains("reach"));
 }
+
+TEST_CASE("the side camera keeps its own rate and latency", "[timing]") {
+  // Side camera at 500 Hz with 2 frames in flight, the overhead one at 1 kHz without latency:
+  // at 0.1 ms steps a side frame every 20 steps, delivered 2 frames (40 steps) late, while the
+  // overhead coordinates are each 10-step frame's own.
+  const vservo::Model m = vservo::load_scenario(
+      std::string(VSERVO_SOURCE_DIR) + "/scenarios/traj3.yaml",
+      {"cameras.overhead.frame_rate=1000", "cameras.side.frame_rate=500",
+       "cameras.side.latency=2", "simulation.duration=0.2"}).model;
+  std::map<long, double> side_taken;  // side frame index -> K the camera saw
+  std::map<long, vservo::ImagePoints> overhead_taken;
+  struct Seen { long step, frame_o, frame_s; vservo::ImagePoints img; };
+  std::vector<Seen> seen;
+  vservo::run(m, 1, [&](const vservo::State& s) {
+    const vservo::ImagePoints shot = vservo::project(m.cameras, s.origins);
+    if (s.step % 20 == 0) side_taken[s.step / 20] = shot.K;
+    if (s.step % 10 == 0) overhead_taken[s.step / 10] = shot;
+    seen.push_back({s.step, s.frame_overhead, s.frame_side, s.img});
+  });
+  REQUIRE(seen.size() == 2000);
+  long k_changes = 0;
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    const Seen& r = seen[k];
+    const long side_want = std::max(0L, r.step / 20 - 2);
+    REQUIRE(r.frame_s == side_want);
+    REQUIRE(r.img.K == side_taken.at(side_want));
+    REQUIRE(r.frame_o == r.step / 10);
+    REQUIRE(r.img.I2 == overhead_taken.at(r.step / 10).I2);
+    if (k > 0) k_changes += r.img.K != seen[k - 1].img.K;
+  }
+  // TRAJ3's q3 moves 0.1 m/s = 0.2 px per side frame at 0.5 mm/px: K does change.
+  CHECK(k_changes > 0);
+}

@@ -20,11 +20,12 @@ constexpr unsigned long long kSeed = 20010901ULL;
 
 // Joint round trip: IK(FK(q)) goes through acos near the fold limits, whose condition
 // number is 1/sin(q2); sampling q2 in [0.01, pi - 0.01] bounds it by 100, so an error of a
-// few eps (1e-16) in cos q2 gives at most ~1e-13 rad. 1e-9 leaves margin yet is far below
-// any real error (a wrong sign or elbow convention gives errors of order 0.1 rad).
-constexpr double kJointTol = 1e-9;
-// Cartesian round trip FK(IK(p)): lengths of order 1 m, a few roundings: 1e-12 m.
-constexpr double kPointTol = 1e-12;
+// few eps (1e-16) in cos q2 gives at most ~1e-13 rad (measured 7.7e-14 rad). A wrong sign or
+// elbow convention gives errors of order 0.1 rad.
+constexpr double kJointTol = 3e-13;
+// Cartesian round trip FK(IK(p)): lengths below 1 m, ~10 roundings of 1.1e-16: 1e-15 m;
+// measured 6.4e-16 m.
+constexpr double kPointTol = 3e-15;
 // Keep q2 away from the singular ends (0, pi) by this much, rad (see kJointTol).
 constexpr double kFoldMargin = 0.01;
 
@@ -48,7 +49,9 @@ TEST_CASE("forward kinematics places the joint origins on the arm geometry",
           "[kinematics]") {
   // Independent check at hand-computed poses: link 2 at absolute angle q1 - q2.
   const Robot r;
-  constexpr double kTol = 1e-14;  // a handful of roundings (eps 2e-16) on lengths < 1 m
+  // a few roundings (half an ulp, 5.6e-17) of lengths < 1 m; cos(pi/2) = 6e-17 (measured
+  // 5.6e-17)
+  constexpr double kTol = 5e-16;
   SECTION("full extension along +x") {
     const auto o = vservo::forward_kinematics(r, Vec3(0.0, 0.0, 0.1));
     CHECK(o.O1.x() == Approx(r.a1).margin(kTol));
@@ -103,12 +106,10 @@ TEST_CASE("forward kinematics of the inverse kinematics returns the point", "[ki
     CHECK(q[1] <= kPi);
     const Vec3 back = vservo::forward_kinematics(r, q).O3;
     INFO("p = " << p.transpose() << "  FK(IK(p)) = " << back.transpose());
-    // acos near the ends of the annulus loses precision in q2 (~sqrt(eps)), but the
-    // resulting point error is of second order there; allow 1e-7 m at the annulus ends.
-    constexpr double kEdge = 1e-3;         // m from the annulus boundary
-    constexpr double kEdgePointTol = 1e-7;  // m, sqrt(eps) * a2 bound at the boundary
-    const bool near_edge = rad < rmin + kEdge || rad > rmax - kEdge;
-    CHECK((back - p).norm() < (near_edge ? kEdgePointTol : kPointTol));
+    // Near the ends of the annulus acos loses precision in q2 (an error eps in cos q2 moves
+    // q2 by eps / sin q2), but the point moves by a1 a2 sin q2 dq2 / |p| ~ eps: the same
+    // bound holds there (measured 5.0e-16 m within 1 mm of the boundary).
+    CHECK((back - p).norm() < kPointTol);
   }
 }
 
@@ -125,18 +126,20 @@ TEST_CASE("inverse kinematics rejects a point out of reach", "[kinematics]") {
   CHECK_FALSE(vservo::inverse_kinematics(r, Vec3(0.0, 0.0, r.d1), q));
   // and accepts the boundary itself
   CHECK(vservo::inverse_kinematics(r, Vec3(rmax, 0.0, r.d1), q));
-  CHECK(q[1] == Approx(0.0).margin(1e-7));  // acos(1 - eps) ~ sqrt(2 eps) ~ 2e-8
+  // cos q2 rounds to 1 here (q2 = 0 measured); two ulps below 1 would give
+  // acos(1 - 2.2e-16) = 2.1e-8
+  CHECK(q[1] == Approx(0.0).margin(3e-8));
 }
 
 TEST_CASE("the Jacobian equals a central finite difference of the end point",
           "[kinematics]") {
   const Robot r;
   std::mt19937_64 rng(kSeed + 2);
-  // Central difference step: truncation h^2/6 |O3'''| ~ 1e-12 m/rad (|O3'''| < a1 + a2),
-  // rounding eps |O3| / h ~ 1e-10. Tolerance 1e-8 covers both with margin; a wrong sign or
-  // a missing term is of order a2 ~ 0.4.
+  // Central difference step: truncation h^2/6 |O3'''| ~ 1e-13 m/rad (|O3'''| < a1 + a2),
+  // rounding eps |O3| / h ~ 1e-10 per component (measured 1.8e-10 for the column's norm).
+  // A wrong sign or a missing term is of order a2 ~ 0.4.
   constexpr double kStep = 1e-6;
-  constexpr double kJacTol = 1e-8;
+  constexpr double kJacTol = 1e-9;
   for (int i = 0; i < 200; ++i) {
     const Vec3 q = random_q(r, rng);
     const Mat3 J = vservo::jacobian(r, q);

@@ -19,12 +19,12 @@ constexpr double kPi = std::numbers::pi;
 constexpr unsigned long long kSeed = 5300ULL;
 
 // Central difference of the desired position. q is smooth away from the kinks, with
-// |q'''| < w^3 ~ a few rad/s^3 for TRAJ1/2 and ~1e3 rad/s^3 for TRAJ3 within 0.05 s of full
-// extension (q2 ~ |t - 4|, so q''' grows like 1/dist^2): truncation h^2/6 |q'''| < 2e-8,
-// rounding eps |q| / h ~ 1e-10 (|q| < 10). Tolerance 1e-6 rad/s; a wrong velocity (a
+// |q'''| < 5 rad/s^3 for all three (computed on a 0.1 ms grid over the 8 s): truncation
+// h^2/6 |q'''| < 1e-10; rounding a few ulps of |q| < 8 rad in each of the two positions,
+// over 2h: ~4e-10 (measured 5.7e-11, 8.6e-11, 4.5e-10 for TRAJ1, 2, 3). A wrong velocity (a
 // sign, a missing factor w) is of order 0.1-1 rad/s.
 constexpr double kFdStep = 1e-5;  // s
-constexpr double kFdTol = 1e-6;   // rad/s, m/s
+constexpr double kFdTol = 1e-9;   // rad/s, m/s
 // Stay this far from a kink (the triangle wave's reversals, TRAJ3's full extensions).
 constexpr double kKinkMargin = 0.05;  // s
 
@@ -56,9 +56,10 @@ TEST_CASE("the TRAJ1 prismatic triangle wave reverses at the stroke ends", "[tra
     const double period = 2.0 * half;  // s
     INFO("stroke [" << cs.q3_min << ", " << cs.q3_max << "] m, v3 = " << cs.v3
                     << " m/s, period " << period << " s");
-    // q3 = q3_min + v3 t on the way up, q3_max - v3 (t - half) on the way down;
-    // the rounding of t (< 10 s) and fmod: 1e-12 m.
-    constexpr double kTol = 1e-12;  // m, m/s
+    // q3 = q3_min + v3 t on the way up, q3_max - v3 (t - half) on the way down; the phase
+    // v3 t (< 2) and its reduction by the period are rounded to an ulp of 2, 4.4e-16
+    // (measured 2.2e-16 m; the velocities and q1 = t exact).
+    constexpr double kTol = 1e-15;  // m, m/s
     constexpr int kN = 4000;
     const double t_end = 2.5 * period;
     for (int i = 0; i <= kN; ++i) {
@@ -133,7 +134,8 @@ TEST_CASE("TRAJ2 follows its harmonic formulas", "[trajectory]") {
   // q1 = A1 (1 - cos n1 t), q2 = A2 (1 - cos n2 t), q3 = d3 - A3 cos(n3 t - pi/2), A = w / n
   const Robot r;
   const vservo::Traj2 p{Vec3(1.0, 0.8, 0.1), Vec3(1.0, 2.0, 0.5), 0.1};
-  constexpr double kTol = 1e-14;  // a few roundings of O(1) values
+  // a few roundings of values below 1 (measured 1.4e-17: cos(x - pi/2) against sin x)
+  constexpr double kTol = 2.2e-16;
   for (double t : {0.0, 0.3, 1.7, 4.0, 7.9}) {
     const Reference ref = vservo::reference_at(r, p, t);
     CHECK(ref.q[0] == Approx(1.0 / 1.0 * (1.0 - std::cos(1.0 * t))).margin(kTol));
@@ -152,10 +154,12 @@ TEST_CASE("the TRAJ3 end point moves on its circle within the stroke", "[traject
   const vservo::Trajectory traj = vservo::Traj3{};
   const double cx = r.a1 + 0.5 * r.a2, rad = 0.5 * r.a2;
   // IK then FK of points at radius up to a1 + a2 = 0.8 m: at full extension acos loses
-  // sqrt(eps) in q2, which moves the point by a2 q2^2/2 ~ eps: 1e-12 m is ample.
-  constexpr double kTol = 1e-12;  // m
-  // the angle of a point 0.19 m from the centre known to 1e-12 m: 1e-11 rad; pad to 1e-9
-  constexpr double kAngleTol = 1e-9;  // rad
+  // sqrt(eps) in q2, which moves the point by only ~eps (test_kinematics.cpp): ~10
+  // roundings of 1.1e-16 (measured 1.9e-16 m).
+  constexpr double kTol = 2e-15;  // m
+  // the angle of a point 0.19 m from the centre known to 2e-15 m: 1e-14 rad, and w t
+  // (< 13 rad) rounded to 1.8e-15 (measured 8.9e-15 rad)
+  constexpr double kAngleTol = 3e-14;  // rad
   constexpr int kN = 2000;
   for (int i = 0; i <= kN; ++i) {
     const double t = 8.0 * i / kN;
@@ -185,22 +189,26 @@ TEST_CASE("TRAJ3 starts at full extension with the analytic limit of the elbow v
   const double expected = w * std::sqrt((r.a1 + 0.5 * r.a2) / (2.0 * r.a1));
   const Reference ref = vservo::reference_at(r, p, 0.0);
   INFO("qd(0) = " << ref.qd.transpose() << "; analytic qd2(0+) = " << expected);
-  CHECK(ref.q.norm() == Approx(0.0).margin(1e-7));  // q = (0, 0, 0): acos(1 - eps) <= 2e-8
+  // q = (0, 0, 0): cos q2 rounds to 1 (0 measured); two ulps below 1 give acos = 2.1e-8
+  CHECK(ref.q.norm() == Approx(0.0).margin(3e-8));
   REQUIRE(std::isfinite(ref.qd[0]));
   REQUIRE(std::isfinite(ref.qd[1]));
   REQUIRE(std::isfinite(ref.qd[2]));
-  // The engine takes the limit numerically, just after t = 0. There q2 comes from acos of
-  // a value within ~1e-12 of 1, resolved only to ~1e-4 relative (eps / (1 - cos q2)); the
-  // O(t^2) correction is far smaller. 1e-3 relative admits that, while a value taken on the
-  // singular Jacobian is off by orders of magnitude or not finite.
-  constexpr double kLimitRelTol = 1e-3;
+  // The engine takes the limit numerically, 1 us after t = 0. There 1 - cos q2 = 1.8e-12,
+  // and each ulp (1.1e-16) of cos q2 moves sin q2 by 3e-5 relative (half of 1.1e-16 /
+  // 1.8e-12); a few ulps of rounding in cos q2 give ~1e-4 (measured 4.3e-5 for qd2, 2.7e-5
+  // for qd1). The O(t^2) correction is far smaller. A value taken on the singular Jacobian is
+  // off by orders of magnitude or not finite.
+  constexpr double kLimitRelTol = 2e-4;
   CHECK(ref.qd[1] == Approx(expected).epsilon(kLimitRelTol));
   // joint 1: at q = 0, y = a1 S1 + a2 S1-2 gives y' = (a1 + a2) qd1 - a2 qd2, and the
   // spiral's y' = R w cos 0 = (a2/2) w, so qd1(0+) = (a2 w / 2 + a2 qd2) / (a1 + a2).
   const double expected_qd1 = (0.5 * r.a2 * w + r.a2 * expected) / (r.a1 + r.a2);
   CHECK(ref.qd[0] == Approx(expected_qd1).epsilon(kLimitRelTol));
-  CHECK(ref.qd[2] == Approx(p.z_velocity).margin(1e-12));  // q3 starts going down
-  // the velocity just after t = 0 agrees with the limit (continuity from the right)
+  CHECK(ref.qd[2] == p.z_velocity);  // q3 starts going down; a sign change only: exact
+  // the velocity just after t = 0 agrees with the limit (continuity from the right): at
+  // t = 1 ms the O(t^2) term is below (w t)^2 = 2.5e-6 relative, rounding ~1e-10 (measured
+  // 8.6e-8)
   const Reference later = vservo::reference_at(r, p, 1e-3);
-  CHECK(later.qd[1] == Approx(expected).epsilon(1e-3));
+  CHECK(later.qd[1] == Approx(expected).epsilon(2.5e-6));
 }

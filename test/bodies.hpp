@@ -3,6 +3,7 @@
 // energies a test compares the engine's M, N and motion against. Link 1 a thin rod about the
 // base axis, link 2 a thin rod at the absolute angle q1 - q2, m3 a point at O2 in (x, y) at
 // height d1 - q3; links 1 and 2 lie in the top plane at height d1; gravity along -z.
+// Also the torques these bodies' Euler-Lagrange equations ask for.
 
 #include <cmath>
 
@@ -58,6 +59,37 @@ inline Mat3 mass_matrix_of_bodies(const Robot& r, const Vec3& q) {
       M(i, j) = kinetic_energy(r, q, ei + ej) - kinetic_energy(r, q, ei) - kinetic_energy(r, q, ej);
     }
   return M;
+}
+
+// tau from the Lagrangian of these bodies, never through the engine's M or N:
+// tau = d/dt dT/dqd - dT/dq + dV/dq + b sgn(qd).
+//  - dT/dqd: T is quadratic in qd, so a central difference of any step is exact; step
+//    1 rad/s (m/s) leaves rounding only, eps T ~ 1e-14.
+//  - d/dt along q(t) = q + qd t + qdd t^2 / 2 and dT/dq: central differences of step h,
+//    truncation h^2 / 6 times a third derivative, rounding eps |p| / h.
+//  - V is linear in q: its central difference is exact.
+inline Vec3 lagrange_tau(const Robot& r, const Vec3& q, const Vec3& qd, const Vec3& qdd,
+                         double h) {
+  const auto momentum = [&r](const Vec3& x, const Vec3& v) {
+    Vec3 p;
+    for (int i = 0; i < 3; ++i)
+      p[i] = 0.5 * (kinetic_energy(r, x, v + Vec3::Unit(i)) -
+                    kinetic_energy(r, x, v - Vec3::Unit(i)));
+    return p;
+  };
+  const Vec3 dp_dt = (momentum(q + h * qd + 0.5 * h * h * qdd, qd + h * qdd) -
+                      momentum(q - h * qd + 0.5 * h * h * qdd, qd - h * qdd)) /
+                     (2.0 * h);
+  Vec3 dT_dq, dV_dq;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 e = h * Vec3::Unit(i);
+    dT_dq[i] = (kinetic_energy(r, q + e, qd) - kinetic_energy(r, q - e, qd)) / (2.0 * h);
+    dV_dq[i] = (potential_energy(r, q + e) - potential_energy(r, q - e)) / (2.0 * h);
+  }
+  Vec3 friction = Vec3::Zero();
+  if (r.friction_enabled)
+    for (int i = 0; i < 3; ++i) friction[i] = r.friction[i] * ((qd[i] > 0.0) - (qd[i] < 0.0));
+  return dp_dt - dT_dq + dV_dq + friction;
 }
 
 }  // namespace vservo::test

@@ -313,3 +313,47 @@ TEST_CASE("small revolute motions follow the linearised coupled loop M x'' + Kd 
     CHECK(ea / eb == Approx(2.0).margin(kRatioTol));
   }
 }
+
+TEST_CASE("at constant joint velocities the revolute joints lag by Kp^-1 (N + F)",
+          "[closed_loop]") {
+  // TRAJ1 turns both revolute joints at w = 1 rad/s: qdd_des = 0, so with e = q_des - q
+  //   -M e'' + N(q, w - e') + F = Kp e + Kd e'  =>  e = Kp^-1 (N(q_des, w) + F) - Kp^-1 Kd e'
+  // up to terms of second order in the slowly varying e (M e'', N's change with e and e':
+  // each ~1e-7 rad). N + F from the bodies' Lagrangian (bodies.hpp, Richardson-extrapolated),
+  // e' of the leading term by a central difference. The thesis' "errors < 0.003 rad" at
+  // negligible digitisation: 0.32 mrad, dominated by the Coriolis and centrifugal terms.
+  constexpr double kFrom = 1.5, kDuration = 3.5;  // s: the start-up ringing is < 1e-9 rad
+  const vservo::Model m = model_of(
+      "traj1.yaml", {set("cameras.overhead.pixel_size", kFinePixel),
+                     set("cameras.side.pixel_size", kFinePixel), "controller.edot=reference",
+                     set("simulation.duration", kDuration)});
+  const Vec3 w = std::get<vservo::Traj1>(m.trajectory).velocity;
+  REQUIRE(w.head<2>() == Eigen::Vector2d(1.0, 1.0));
+  const Eigen::Array2d kp = m.controller.kp.head<2>().array(), kd = m.controller.kd.head<2>().array();
+  constexpr double kH = 1e-3;  // s, rad: the Lagrangian's step
+  const auto quasi_static = [&](double t) {
+    const Vec3 q(w[0] * t, w[1] * t, 0.0), v(w[0], w[1], 0.0);
+    const Vec3 l1 = vservo::test::lagrange_tau(m.robot, q, v, Vec3::Zero(), kH);
+    const Vec3 l2 = vservo::test::lagrange_tau(m.robot, q, v, Vec3::Zero(), kH / 2);
+    return Eigen::Array2d(((4.0 * l2 - l1) / 3.0).head<2>().array() / kp);
+  };
+  constexpr double kDiff = 1e-3;  // s
+  double worst = 0.0, worst_leading = 0.0, largest = 0.0;
+  long k = 0;
+  vservo::run(m, 1, [&](const vservo::State& s) {
+    if (s.t < kFrom || k++ % 10 != 0) return;  // every millisecond
+    const Eigen::Array2d e = (s.ref.q - s.q).head<2>().array();
+    const Eigen::Array2d e0 = quasi_static(s.t);
+    const Eigen::Array2d e0_dot = (quasi_static(s.t + kDiff) - quasi_static(s.t - kDiff)) / (2.0 * kDiff);
+    worst = std::max(worst, (e - (e0 - kd * e0_dot / kp)).abs().maxCoeff());
+    worst_leading = std::max(worst_leading, (e - e0).abs().maxCoeff());
+    largest = std::max(largest, e.abs().maxCoeff());
+  });
+  INFO("error up to " << largest << " rad; off the quasi-static lag by " << worst
+                      << " rad, by " << worst_leading << " without the Kd term");
+  // measured 2.1e-7 rad (the same at dt / 2: not the integrator's)
+  constexpr double kTol = 5e-7;  // rad
+  CHECK(worst < kTol);
+  CHECK(worst_leading > 10.0 * kTol);  // the damping term matters (measured 8.9e-6 rad)
+  CHECK(largest > 1e-4);
+}

@@ -167,41 +167,6 @@ TEST_CASE("the hand-differentiated body velocities are the derivatives of the po
   }
 }
 
-namespace {
-
-// tau from the Lagrangian of the bodies (bodies.hpp), never through mass_matrix or
-// bias_forces: tau = d/dt dT/dqd - dT/dq + dV/dq + b sgn(qd).
-//  - dT/dqd: T is quadratic in qd, so a central difference of any step is exact; step
-//    1 rad/s (m/s) leaves rounding only, eps T ~ 1e-14.
-//  - d/dt along q(t) = q + qd t + qdd t^2 / 2 and dT/dq: central differences of step h,
-//    truncation h^2 / 6 times a third derivative, rounding eps |p| / h.
-//  - V is linear in q: its central difference is exact.
-Vec3 lagrange_tau(const Robot& r, const Vec3& q, const Vec3& qd, const Vec3& qdd, double h) {
-  using vservo::test::kinetic_energy;
-  using vservo::test::potential_energy;
-  const auto momentum = [&r](const Vec3& x, const Vec3& v) {
-    Vec3 p;
-    for (int i = 0; i < 3; ++i)
-      p[i] = 0.5 * (kinetic_energy(r, x, v + Vec3::Unit(i)) - kinetic_energy(r, x, v - Vec3::Unit(i)));
-    return p;
-  };
-  const Vec3 dp_dt = (momentum(q + h * qd + 0.5 * h * h * qdd, qd + h * qdd) -
-                      momentum(q - h * qd + 0.5 * h * h * qdd, qd - h * qdd)) /
-                     (2.0 * h);
-  Vec3 dT_dq, dV_dq;
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 e = h * Vec3::Unit(i);
-    dT_dq[i] = (kinetic_energy(r, q + e, qd) - kinetic_energy(r, q - e, qd)) / (2.0 * h);
-    dV_dq[i] = (potential_energy(r, q + e) - potential_energy(r, q - e)) / (2.0 * h);
-  }
-  Vec3 friction = Vec3::Zero();
-  if (r.friction_enabled)
-    for (int i = 0; i < 3; ++i) friction[i] = r.friction[i] * ((qd[i] > 0.0) - (qd[i] < 0.0));
-  return dp_dt - dT_dq + dV_dq + friction;
-}
-
-}  // namespace
-
 TEST_CASE("inverse dynamics equals the Euler-Lagrange equations of the bodies", "[dynamics]") {
   // Independent of M and N: the Lagrangian comes from the bodies' geometry (bodies.hpp),
   // differentiated numerically. An error in M, N or F does not cancel here as it does in
@@ -220,7 +185,8 @@ TEST_CASE("inverse dynamics equals the Euler-Lagrange equations of the bodies", 
     for (int i = 0; i < kSamples; ++i) {
       const Vec3 q = random_q(rng), qd = random_qd(rng), qdd(ua(rng), ua(rng), ua(rng));
       const Vec3 tau = vservo::inverse_dynamics(r, q, qd, qdd);
-      const Vec3 l1 = lagrange_tau(r, q, qd, qdd, kH), l2 = lagrange_tau(r, q, qd, qdd, kH / 2);
+      const Vec3 l1 = vservo::test::lagrange_tau(r, q, qd, qdd, kH);
+      const Vec3 l2 = vservo::test::lagrange_tau(r, q, qd, qdd, kH / 2);
       const Vec3 richardson = (4.0 * l2 - l1) / 3.0;
       INFO("q = " << q.transpose() << "  qd = " << qd.transpose() << "  qdd = "
                   << qdd.transpose() << "\ntau = " << tau.transpose()

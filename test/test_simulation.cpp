@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "io/scenario.hpp"
@@ -39,27 +40,47 @@ double median(std::vector<double> v) {
 TEST_CASE("TRAJ1 tracks within the thesis' bounds (Fig 5.2-1)", "[simulation]") {
   const vservo::Scenario sc = shipped("traj1.yaml");
   const vservo::Model& m = sc.model;
-  const std::vector<vservo::State> rows = trace(m, 1);
+  struct Row {
+    double t;
+    vservo::Vec3 q, q_des, qd_des, e;
+  };
+  std::vector<Row> rows;
+  rows.reserve(static_cast<std::size_t>(vservo::step_count(m)));
+  vservo::run(m, 1, [&](const vservo::State& s) { rows.push_back({s.t, s.q, s.ref.q, s.ref.qd, s.e}); });
   REQUIRE(rows.size() == static_cast<std::size_t>(vservo::step_count(m)));
 
   constexpr double kStartup = 0.5;         // s, the thesis' start-up spikes are excluded
   constexpr double kRevoluteBound = 0.003; // rad, thesis: joint 1-2 errors < 0.003 rad
   const double p2 = m.cameras.side.pixel_size;
+  // Image errors are whole pixels, up to the rounding of q_img = d1 - K p2 to an ulp of
+  // d1 ~ 0.9 m: 1.1e-16 m = 2.2e-13 px for each image (measured 2.2e-13 px).
+  constexpr double kWholeTol = 1e-12;  // px
   std::vector<double> e3, e3_true;
   double max_e12 = 0;
   for (const auto& s : rows) {
     if (s.t < kStartup) continue;
-    max_e12 = std::max({max_e12, std::abs(s.ref.q[0] - s.q[0]), std::abs(s.ref.q[1] - s.q[1])});
+    max_e12 = std::max({max_e12, std::abs(s.q_des[0] - s.q[0]), std::abs(s.q_des[1] - s.q[1])});
     e3.push_back(s.e[2]);
-    e3_true.push_back(s.ref.q[2] - s.q[2]);
+    e3_true.push_back(s.q_des[2] - s.q[2]);
   }
-  CHECK(max_e12 < kRevoluteBound);
+  CHECK(max_e12 < kRevoluteBound);  // measured 1.1e-3 rad (joint 2)
 
-  // Joint 3 image error: a multiple of the side camera's pixel, within -2.5 .. +0.5 mm.
+  // Joint 3 image error: a multiple of the side camera's pixel, within -2.5 .. 0 mm. The
+  // reversals' transients give the extremes: a jump 2 v3 of the desired velocity rings
+  // 2 v3 / wn exp(-zeta / sqrt(1 - zeta^2) atan(sqrt(1 - zeta^2) / zeta)) = 1.29 mm deep on
+  // the -1.35 mm balance, the friction flip taking back ~0.25 mm: -2.4 mm true, -5 px in the
+  // image (measured -2.41 mm; -5 and 0 px).
   const auto [lo, hi] = std::minmax_element(e3.begin(), e3.end());
   CHECK(*lo >= -5 * p2 - 1e-12);
-  CHECK(*hi <= 1 * p2 + 1e-12);
-  for (double e : e3) CHECK(std::abs(e / p2 - std::round(e / p2)) < 1e-9);
+  CHECK(*hi <= 0.0);
+  for (double e : e3) CHECK(std::abs(e / p2 - std::round(e / p2)) < kWholeTol);
+  const double m3 = m.robot.mass[2], kp3 = m.controller.kp[2], kd3 = m.controller.kd[2];
+  const double gm3 = m.robot.gravity * m3, b3 = m.robot.friction[2];
+  const double v3 = std::get<vservo::Traj1>(m.trajectory).velocity[2];
+  const double wn = std::sqrt(kp3 / m3), zeta = kd3 / (2.0 * std::sqrt(kp3 * m3));
+  const double c = std::sqrt(1.0 - zeta * zeta);
+  const double ring = 2.0 * v3 / wn * std::exp(-zeta / c * std::atan(c / zeta));
+  CHECK(*std::min_element(e3_true.begin(), e3_true.end()) >= (-gm3 - b3) / kp3 - ring - p2);
   // Its median sits at the gravity sag quantised to 0.5 mm: -1.0 .. -1.5 mm.
   const double med = median(e3);
   CHECK(med >= -3 * p2 - 1e-12);
@@ -67,18 +88,39 @@ TEST_CASE("TRAJ1 tracks within the thesis' bounds (Fig 5.2-1)", "[simulation]") 
 
   // Statics: at constant velocity Kp3 e3 balances gravity and Coulomb friction,
   // Kp3 e = -g m3 +- b3; the digitised feedback adds at most one pixel either way.
-  const double kp3 = m.controller.kp[2], gm3 = m.robot.gravity * m.robot.mass[2];
-  const double b3 = m.robot.friction[2];
   const double med_true = median(e3_true);
   CHECK(med_true >= (-gm3 - b3) / kp3 - p2);
   CHECK(med_true <= (-gm3 + b3) / kp3 + p2);
+
+  // Away from the reversals (every 2 s; 0.1 s is 4 decay times 1 / sigma of their ringing)
+  // joint 3 is in that balance at every step: the image error, a whole number of pixels,
+  // chatters between the two multiples of p2 around (-g m3 - b3 sgn(qd3_des)) / Kp3 (-2.70 px
+  // one way, -2.20 px the other: -3 or -2 px, the thesis' "-1.5 to -1 mm"), and the true
+  // error is within two pixels of the balance (one to the image error, one of digitisation;
+  // measured 0.59 px).
+  constexpr double kReversalMargin = 0.1;  // s
+  double worst_true = 0.0;
+  for (const auto& s : rows) {
+    if (s.t < kStartup || std::abs(s.t - 2.0 * std::round(s.t / 2.0)) < kReversalMargin) continue;
+    const double balance = (-gm3 - b3 * (s.qd_des[2] > 0.0 ? 1.0 : -1.0)) / kp3;
+    const double px = std::round(s.e[2] / p2);
+    INFO("t = " << s.t << ": e3 = " << px << " px, balance " << balance / p2 << " px");
+    REQUIRE((px == std::floor(balance / p2) || px == std::ceil(balance / p2)));
+    worst_true = std::max(worst_true, std::abs(s.q_des[2] - s.q[2] - balance));
+  }
+  CHECK(worst_true <= 2.0 * p2);
 }
 
 TEST_CASE("every row holds its state, the torque applied and the acceleration it produced",
           "[simulation]") {
   const vservo::Model m = shipped("traj3.yaml", {"simulation.duration=0.5"}).model;
   const std::vector<vservo::State> rows = trace(m, 1);
-  constexpr double kRel = 1e-9;  // the same arithmetic in another order
+  // M qdd + N + F against the solve of M qdd = tau - N - F: cond(M) < 50 times a few eps
+  // (measured 3.4e-15; test_dynamics.cpp)
+  constexpr double kRel = 3e-14;
+  // the integrator's own operations: exact, bar a fused multiply-add in one of the two
+  // (an ulp; measured exact)
+  constexpr double kStepRel = 4.5e-16;
   for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
     const vservo::State& s = rows[k];
     // tau + tau_dist = M qdd + N + F, independently of how qdd was obtained.
@@ -87,8 +129,8 @@ TEST_CASE("every row holds its state, the torque applied and the acceleration it
     // The next row follows by semi-implicit Euler from this one.
     const vservo::Vec3 qd_next = s.qd + s.qdd * m.sim.dt;
     const vservo::Vec3 q_next = s.q + qd_next * m.sim.dt;
-    REQUIRE((rows[k + 1].qd - qd_next).norm() <= 1e-12 * (1.0 + qd_next.norm()));
-    REQUIRE((rows[k + 1].q - q_next).norm() <= 1e-12 * (1.0 + q_next.norm()));
+    REQUIRE((rows[k + 1].qd - qd_next).norm() <= kStepRel * (1.0 + qd_next.norm()));
+    REQUIRE((rows[k + 1].q - q_next).norm() <= kStepRel * (1.0 + q_next.norm()));
   }
 }
 
@@ -133,7 +175,8 @@ TEST_CASE("each edot source computes the rate it documents", "[simulation]") {
             .model;
     return std::pair(m, trace(m, 1));
   };
-  constexpr double kTol = 1e-9;  // relative, rounding only
+  // relative: the engine's operations redone, a few ulps at most (measured exact)
+  constexpr double kTol = 1e-15;
   {
     const auto [m, rows] = rows_for("reference");
     for (const auto& s : rows) REQUIRE((s.edot - (s.ref.qd - s.qd)).norm() <= kTol);

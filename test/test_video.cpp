@@ -50,16 +50,24 @@ TEST_CASE("the video of a run reads back frame by frame and shows the arm moving
   CHECK(frames == 25);  // 1 s at 25 frames per simulated second
   const auto read = decode(file, 800, 800);  // the view is 800 x 800 px
   REQUIRE(static_cast<long>(read.size()) == frames);
-  // The arm turns about 1.3 rad in the second: the first and last frames differ in many pixels.
+  // By the last frame (t = 0.96 s) link 1 has turned 0.87 rad and O1, O2 have moved 0.36 m,
+  // 0.26 m: the grey bars (166 and 146 px long, 7.8 px wide at 2.56 mm/px) are nowhere near
+  // their first places, so both frames' bars differ from the dark background: ~2 x 312 x 7 px
+  // = 4400 px, less where bars cross (measured 6137 px, with marks, ghost and text).
   long changed = 0;
   for (std::size_t i = 0; i < read.front().size(); ++i)
     changed += std::abs(int(read.front()[i]) - int(read.back()[i])) > 40;
-  CHECK(changed > 500);
+  CHECK(changed > 3500);
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("TRAJ3 measured from rendered 1 kHz images tracks within 1.5 x the analytic run",
+TEST_CASE("TRAJ3 measured from rendered 1 kHz images tracks as the analytic run",
           "[video][rendered]") {
+  // The peak errors after the start-up are dynamic transients, both measurements see them
+  // alike: at t = 4 s for joints 1-2 (the desired elbow velocity flips at full extension), at
+  // t = 2 s for joint 3 (the stroke reverses). The measurements' difference, the analytic
+  // run's 0.5 px digitisation against the rendered marks' 0.006 px, moves the peaks by < 1 %
+  // (measured ratios 0.997, 1.008, 1.006).
   const vservo::Model rendered = shipped("traj3_rendered.yaml").model;
   REQUIRE(rendered.pixels != nullptr);
   const vservo::Model analytic =
@@ -69,7 +77,8 @@ TEST_CASE("TRAJ3 measured from rendered 1 kHz images tracks within 1.5 x the ana
   REQUIRE_FALSE(r.diverged);
   for (int i = 0; i < 3; ++i) {
     INFO("joint " << i + 1);
-    CHECK(r.metrics.max_abs_e_true_after[i] <= 1.5 * a.metrics.max_abs_e_true_after[i]);
+    CHECK(r.metrics.max_abs_e_true_after[i] ==
+          Approx(a.metrics.max_abs_e_true_after[i]).epsilon(0.05));
   }
 }
 

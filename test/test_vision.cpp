@@ -26,15 +26,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr unsigned long long kSeed = 20010601ULL;
-// The project's acceptance bound on an extracted centre, px. A noiseless extraction does far
-// better (~0.015 px worst, the ring; ~0.003 px the discs): the marks are drawn 8x supersampled.
-constexpr double kCentreTol = 0.25;
+// Noiseless extraction of the marks, drawn 8x supersampled, px: the overhead discs within
+// 0.0022 px over 1000 poses (0.0030 px blurred), the side ring within 0.014 px (measured).
+constexpr double kDiscTol = 0.006;
+constexpr double kRingTol = 0.03;
+// Either mark (the ring's bound), where a check takes the worst coordinate.
+constexpr double kCentreTol = kRingTol;
 // With grey-level noise of sigma 10 (of 155 between grey and white) each edge pixel's weight
-// is off by ~0.06 at random; over a mark's ~100 edge pixels that is ~0.05 px, and 0.5 px is
-// the bound asked for.
-constexpr double kNoisyCentreTol = 0.5;
-// Windowed and whole-image measurements sum the same pixels in the same order: identical bits.
-constexpr double kSameTol = 1e-9;
+// is off by ~0.06 at random; over a mark's ~100 edge pixels that is ~0.05 px (measured worst
+// 0.049 px over 40 poses; 0.075 px with blur 1.5 as well).
+constexpr double kNoisyCentreTol = 0.15;
 // Floating-point slack on an analytic bound (a few atan2 and subtractions of O(1) values).
 constexpr double kSlack = 1e-12;
 
@@ -52,6 +53,11 @@ ImagePoints analytic(const Cameras& c, const JointOrigins& o) {
   const double p = c.overhead.pixel_size, p2 = c.side.pixel_size;
   return {c.overhead.I0 + o.O1.x() / p, c.overhead.J0 + o.O1.y() / p, c.overhead.I0 + o.O2.x() / p,
           c.overhead.J0 + o.O2.y() / p, c.side.K0 + o.O3.z() / p2};
+}
+
+double disc_diff(const ImagePoints& a, const ImagePoints& b) {
+  return std::max({std::abs(a.I1 - b.I1), std::abs(a.J1 - b.J1), std::abs(a.I2 - b.I2),
+                   std::abs(a.J2 - b.J2)});
 }
 
 double max_abs_diff(const ImagePoints& a, const ImagePoints& b) {
@@ -133,18 +139,21 @@ TEST_CASE("rendered-and-extracted centres match the analytic projection over 100
   const Cameras c = cameras();
   const RenderConfig cfg;  // no noise, blur or distortion
   REQUIRE(vservo::vision::check(cfg, c, r).empty());
-  // The analytic digitisation bound (test_camera.cpp): half-pixel errors give
-  //   q1: asin(sqrt(0.5) p / a1),  q2: that + asin(sqrt(2) p / a2),  q3: p2 / 2.
-  // An extraction within kCentreTol = 0.25 px per coordinate is inside it.
+  // The joints recovered from the extracted centres: an error of d px per coordinate moves a
+  // point by sqrt(2) d p in the plane (as the digitisation bound of test_camera.cpp, whose
+  // d = 0.5 px), so
+  //   q1: asin(sqrt(2) d p / a1),  q2: that + asin(2 sqrt(2) d p / a2),  q3: d p2,
+  // with d = kDiscTol overhead, kRingTol on the side (measured 4.0e-6, 9.0e-6 rad, 7.1e-6 m:
+  // 0.2, 0.14, 0.47 of these bounds).
   const double p = c.overhead.pixel_size;
-  const double b1 = std::asin(std::sqrt(0.5) * p / r.a1);
-  const double b2 = b1 + std::asin(std::sqrt(2.0) * p / r.a2);
-  const double b3 = 0.5 * c.side.pixel_size;
+  const double b1 = std::asin(std::sqrt(2.0) * kDiscTol * p / r.a1);
+  const double b2 = b1 + std::asin(2.0 * std::sqrt(2.0) * kDiscTol * p / r.a2);
+  const double b3 = kRingTol * c.side.pixel_size;
   std::vector<Vec3> poses = random_poses(1000, kSeed);
   // Marks never overlap: O1 and O2 are always a2 / p = 375 px apart (2 x 15 px radius), and
   // the base axis, which O2 nears to (a1 - a2) / p = 50 px when folded, carries no mark.
   for (const Vec3& q : special_poses()) poses.push_back(q);
-  double worst = 0.0;
+  double worst_disc = 0.0, worst_ring = 0.0;
   Vec3 worst_q = Vec3::Zero();
   int n = 0;
   for (const Vec3& q : poses) {
@@ -152,14 +161,17 @@ TEST_CASE("rendered-and-extracted centres match the analytic projection over 100
     const ImagePoints a = analytic(c, o);
     const ImagePoints predicted = vservo::project(c, o);  // the quantised model: <= 0.5 px off
     const ImagePoints m = vservo::vision::measure_rendered(c, cfg, r, o, &predicted, kSeed + n++);
-    worst = std::max(worst, max_abs_diff(m, a));
+    worst_disc = std::max(worst_disc, disc_diff(m, a));
+    worst_ring = std::max(worst_ring, std::abs(m.K - a.K));
     const Vec3 qm = vservo::joints_from_image(r, c, m, q);
     const Vec3 e = (qm - q).cwiseAbs();
     worst_q = worst_q.cwiseMax(e);
   }
-  INFO("worst centre error " << worst << " px; worst joint errors " << worst_q.transpose()
-                             << "; bounds " << b1 << ", " << b2 << ", " << b3);
-  CHECK(worst <= kCentreTol);
+  INFO("worst centre errors " << worst_disc << " px (discs), " << worst_ring
+                              << " px (ring); worst joint errors " << worst_q.transpose()
+                              << "; bounds " << b1 << ", " << b2 << ", " << b3);
+  CHECK(worst_disc <= kDiscTol);
+  CHECK(worst_ring <= kRingTol);
   CHECK(worst_q[0] <= b1 + kSlack);
   CHECK(worst_q[1] <= b2 + kSlack);
   CHECK(worst_q[2] <= b3 + kSlack);
@@ -189,13 +201,14 @@ TEST_CASE("windowed measurement equals the whole-image one, from any nearby pred
       const ImagePoints a = analytic(c, o);
       const ImagePoints whole = vservo::vision::measure_rendered(c, cfg, r, o, nullptr, kSeed);
       // the whole-image search told O1 from O2 (and found them where they are)
-      CHECK(max_abs_diff(whole, a) <= kNoisyCentreTol);
+      CHECK(max_abs_diff(whole, a) <= (cfg.pixel_noise > 0.0 ? kNoisyCentreTol : kCentreTol));
       // predictions: exact, a few px off each way, and 60 px off (beyond the first window's
       // reach of 33 px: the window has to grow)
       for (const ImagePoints& pred : {a, shifted(a, 6.0, -5.0, 6.0), shifted(a, -7.0, 4.0, -5.0),
                                       shifted(a, 60.0, -60.0, 60.0)}) {
         const ImagePoints w = vservo::vision::measure_rendered(c, cfg, r, o, &pred, kSeed);
-        CHECK(max_abs_diff(w, whole) <= kSameTol);
+        // the same pixels summed in the same order: identical bits
+        CHECK(max_abs_diff(w, whole) == 0.0);
       }
     }
   }
@@ -242,7 +255,9 @@ TEST_CASE("blur and pixel noise: bounded centre errors, deterministic noise", "[
   const Robot r;
   const Cameras c = cameras();
   const std::vector<Vec3> poses = random_poses(40, kSeed + 2);
-  SECTION("blur shifts no centre by more than a quarter pixel") {
+  SECTION("blur shifts no centre by more than a few hundredths of a pixel") {
+    // a symmetric blur moves a symmetric mark's centroid only through the pixel grid
+    // (measured shift 0.0083 px, error 0.013 px)
     RenderConfig blurred;
     blurred.blur_sigma = 1.5;  // px
     double worst_shift = 0.0, worst = 0.0;
@@ -259,7 +274,7 @@ TEST_CASE("blur and pixel noise: bounded centre errors, deterministic noise", "[
     CHECK(worst_shift <= kCentreTol);
     CHECK(worst <= kCentreTol);
   }
-  SECTION("noise of sigma 10 grey levels keeps centres within half a pixel") {
+  SECTION("noise of sigma 10 grey levels keeps centres within 0.15 px") {
     RenderConfig noisy;
     noisy.pixel_noise = 10.0;
     double worst = 0.0;
@@ -328,7 +343,7 @@ TEST_CASE("radial distortion moves a mark by R k1 (R/f)^2", "[vision]") {
   }
   INFO("worst deviation from the analytic displacement " << worst << " px; largest displacement "
                                                          << largest_move << " px");
-  CHECK(worst <= kCentreTol);
+  CHECK(worst <= kCentreTol);  // measured 0.012 px
   // not vacuous: the farthest mark moves by tens of pixels (R = 800 px: 25.6 px)
   CHECK(largest_move > 20.0);
 }

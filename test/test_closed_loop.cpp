@@ -1,7 +1,8 @@
 // The closed loop against closed forms: the decoupled prismatic joint as a damped second-order
 // system (with gravity, friction, a disturbance), the revolute pair linearised about a fixed
-// pose and solved by its eigenvectors. The simulated joints must converge to these at the
-// integrator's order as dt halves: an error in a gain, a mass or the step does not converge.
+// pose and solved by its eigenvectors, and its quasi-static lag at constant velocity. The
+// simulated joints must converge to the first two at the integrator's order as dt halves: an
+// error in a gain, a mass or the step does not converge.
 
 #include <catch2/catch.hpp>
 

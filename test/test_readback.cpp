@@ -606,3 +606,34 @@ TEST_CASE("each sweep summary row reads back as the single run of its grid point
   CHECK(seeds[1] != seeds[0]);
   CHECK(std::set<double>(e1.begin(), e1.end()).size() == 4);
 }
+
+TEST_CASE("a sweep run reproduces from its kept trace's sidecar and from its summary seed",
+          "[readback][sweep]") {
+  // The sidecar of every run reruns to the same trace (docs/scenario-schema.md: "the sidecar
+  // of a run ... runs to the same CSV bytes"), a sweep's kept traces included; and the seed
+  // the summary gives a run is one the loader takes back (`--set seed=S`).
+  TempDir dir;
+  vservo::SweepSpec spec;
+  spec.scenario = std::string(VSERVO_SOURCE_DIR) + "/scenarios/traj3.yaml";
+  spec.sets = {"simulation.duration=0.05", "errors.image_noise.enabled=true"};
+  spec.seeds = 2;
+  spec.keep_traces = true;
+  vservo::run_sweep(vservo::Sweep(spec), dir.path / "sw", 1, false, nullptr, nullptr);
+  const Table t = read_table(dir.path / "sw" / "summary.csv");
+  REQUIRE(t.rows.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    INFO("run " << k);
+    char name[32];
+    std::snprintf(name, sizeof name, "run_%06zu", k);
+    const fs::path trace = dir.path / "sw" / "traces" / name;
+    const std::string seed = t.rows[k][t.col("seed")];
+    const Scenario again = vservo::load_scenario(trace.string() + ".json");
+    CHECK(std::to_string(again.model.seed) == seed);
+    write_run(again, dir.path / (std::string(name) + "_again.csv"));
+    const bool same_trace = slurp(dir.path / (std::string(name) + "_again.csv")) == slurp(trace.string() + ".csv");
+    CHECK(same_trace);
+    std::vector<std::string> sets = spec.sets;
+    sets.push_back("seed=" + seed);
+    CHECK_NOTHROW(shipped("traj3.yaml", sets));
+  }
+}

@@ -5,9 +5,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "io/scenario.hpp"
+#include "sim/camera.hpp"
+#include "sim/kinematics.hpp"
+#include "vision/render.hpp"
 
 #include "support.hpp"
 
@@ -186,4 +192,361 @@ TEST_CASE("edit distance counts insertions, deletions and substitutions", "[scen
   CHECK(vservo::cfg::edit_distance("kpp", "kp") == 1);
   CHECK(vservo::cfg::edit_distance("controler", "controller") == 1);
   CHECK(vservo::cfg::edit_distance("kitten", "sitting") == 3);
+}
+
+// Every key the loader reads, set to a distinctive value at once, reaches the Model field
+// it names. The list of keys checked is compared with the schema page's tables and with the
+// keys the loader records (Scenario::resolved): a key added to either without a check here
+// fails the test.
+namespace {
+
+// The keys of docs/scenario-schema.md's tables, from "Top level" to "CSV columns", full paths:
+// a section's own keys get its name ("## `robot`: ..." gives robot.KEY); a section of several
+// (the fault tolerance one) and "Top level" list full paths already.
+std::set<std::string> documented_keys() {
+  std::ifstream in(std::string(VSERVO_SOURCE_DIR) + "/docs/scenario-schema.md");
+  std::set<std::string> keys;
+  std::string prefix;
+  bool on = false;
+  const auto ticked = [](const std::string& text) {
+    std::vector<std::string> out;
+    for (std::size_t a = text.find('`'); a != std::string::npos; a = text.find('`', a + 1)) {
+      const auto b = text.find('`', a + 1);
+      if (b == std::string::npos) break;
+      out.push_back(text.substr(a + 1, b - a - 1));
+      a = b;
+    }
+    return out;
+  };
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) {
+      if (line == "## Top level") on = true;
+      if (line == "## CSV columns") break;
+      const auto words = ticked(line);
+      prefix = words.size() == 1 ? words[0] + "." : "";
+      continue;
+    }
+    if (!on || line.rfind("| `", 0) != 0) continue;
+    const std::string first = line.substr(1, line.find('|', 1) - 1);
+    for (const auto& k : ticked(first)) keys.insert(prefix + k);
+  }
+  return keys;
+}
+
+// The leaves of the resolved parameters as key paths; the maps of a list as KEY[i].SUB.
+void leaf_keys(const nlohmann::json& j, const std::string& path, std::set<std::string>& out) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string p = path.empty() ? k : path + "." + k;
+    if (v.is_object()) {
+      leaf_keys(v, p, out);
+    } else if (v.is_array() && !v.empty() && v[0].is_object()) {
+      for (const auto& item : v) leaf_keys(item, p + "[i]", out);
+    } else {
+      out.insert(p);
+    }
+  }
+}
+
+using vservo::Vec2;
+using vservo::Vec3;
+
+// What the rendered measurement (cameras.measurement: rendered) returns for one pose, with
+// the loaded model's cameras and robot: the render keys are checked by what they change.
+vservo::ImagePoints measured(const vservo::Model& m, const vservo::vision::RenderConfig* cfg) {
+  const vservo::JointOrigins o = vservo::forward_kinematics(m.robot, Vec3(0.3, 0.9, 0.1));
+  const vservo::ImagePoints predicted = vservo::project(m.cameras, o);
+  const auto pm = cfg ? vservo::vision::make_pixel_measurement(m.cameras, *cfg, m.robot) : m.pixels;
+  return pm->measure(o, &predicted, 12345);
+}
+
+// The render config the keys below ask for.
+vservo::vision::RenderConfig probe_render() {
+  vservo::vision::RenderConfig c;
+  c.overhead_width = 2000, c.overhead_height = 1900;
+  c.side_width = 250, c.side_height = 1900;
+  c.marker_radius = 0.016;
+  // The link width shows in the measurement only through the grey cap under each mark (radius
+  // marker_radius + link_width / 2): within the blur's reach of the mark's edge, so thin.
+  c.link_width = 0.003;
+  c.cylinder_diameter = 0.041;
+  c.ring_width = 0.0045;
+  c.blur_sigma = 0.7;
+  c.pixel_noise = 1.5;
+  c.k1 = 0.011, c.k2 = -0.012;
+  return c;
+}
+
+// A render key is in effect: the loaded measurement is the probe config's, and differs from
+// the probe config with that one field back at its default.
+bool render_key(const vservo::Scenario& sc, void (*reset)(vservo::vision::RenderConfig&)) {
+  if (!sc.model.pixels) return false;
+  const vservo::vision::RenderConfig want = probe_render();
+  vservo::vision::RenderConfig back = want;
+  reset(back);
+  const vservo::ImagePoints got = measured(sc.model, nullptr);
+  return got == measured(sc.model, &want) && !(got == measured(sc.model, &back));
+}
+
+const vservo::vision::RenderConfig kRenderDefault{};
+
+struct KeyCheck {
+  std::string key;                 // as the schema page names it (full path)
+  std::vector<std::string> sets;   // --set overrides that give it a distinctive value
+  std::function<bool(const vservo::Scenario&)> ok;
+  int traj = 0;                    // 0: any trajectory type; 1, 2, 3: only that one
+};
+
+bool traj_is(const vservo::Scenario& sc, std::size_t index) { return sc.model.trajectory.index() == index; }
+
+std::vector<KeyCheck> key_checks() {
+  using vservo::Scenario;
+  using RC = vservo::vision::RenderConfig;
+  return {
+      {"name", {"name=keys_probe"}, [](const Scenario& s) { return s.model.name == "keys_probe"; }},
+      {"description", {"description=probe text"},
+       [](const Scenario& s) { return s.resolved.at("description") == "probe text"; }},
+      {"seed", {"seed=4242"}, [](const Scenario& s) { return s.model.seed == 4242; }},
+      {"include", {},  // its own two files
+       [](const Scenario&) {
+         vservo::test::TempDir dir;
+         dir.write("inc.yaml", "robot: {gravity: 3.25}\n");
+         return vservo::load_scenario(dir.write("main.yaml", "include: inc.yaml\n")).model.robot.gravity == 3.25;
+       }},
+      // robot
+      {"robot.link_lengths", {"robot.link_lengths=[0.51, 0.33]"},
+       [](const Scenario& s) { return s.model.robot.a1 == 0.51 && s.model.robot.a2 == 0.33; }},
+      {"robot.base_height", {"robot.base_height=0.91"}, [](const Scenario& s) { return s.model.robot.d1 == 0.91; }},
+      {"robot.stroke", {"robot.stroke=[0.01, 0.19]"},
+       [](const Scenario& s) { return s.model.robot.q3_min == 0.01 && s.model.robot.q3_max == 0.19; }},
+      {"robot.masses", {"robot.masses=[9, 4, 2]"}, [](const Scenario& s) { return s.model.robot.mass == Vec3(9, 4, 2); }},
+      {"robot.friction", {"robot.friction=[0.11, 0.13, 2.1]"},
+       [](const Scenario& s) { return s.model.robot.friction == Vec3(0.11, 0.13, 2.1); }},
+      {"robot.friction_enabled", {"robot.friction_enabled=false"},
+       [](const Scenario& s) { return !s.model.robot.friction_enabled; }},
+      {"robot.gravity", {"robot.gravity=9.7"}, [](const Scenario& s) { return s.model.robot.gravity == 9.7; }},
+      // cameras
+      {"cameras.overhead.pixel_size", {"cameras.overhead.pixel_size=0.0013"},
+       [](const Scenario& s) { return s.model.cameras.overhead.pixel_size == 0.0013; }},
+      {"cameras.overhead.center", {"cameras.overhead.center=[1001, 950]"},
+       [](const Scenario& s) { return s.model.cameras.overhead.I0 == 1001 && s.model.cameras.overhead.J0 == 950; }},
+      {"cameras.overhead.rounding", {"cameras.overhead.rounding=floor"},
+       [](const Scenario& s) { return s.model.cameras.overhead.rounding == vservo::Rounding::floor; }},
+      {"cameras.side.pixel_size", {"cameras.side.pixel_size=0.00051"},
+       [](const Scenario& s) { return s.model.cameras.side.pixel_size == 0.00051; }},
+      {"cameras.side.center", {"cameras.side.center=7"}, [](const Scenario& s) { return s.model.cameras.side.K0 == 7; }},
+      {"cameras.side.rounding", {"cameras.side.rounding=floor"},
+       [](const Scenario& s) { return s.model.cameras.side.rounding == vservo::Rounding::floor; }},
+      {"cameras.overhead.frame_rate", {"cameras.overhead.frame_rate=480"},
+       [](const Scenario& s) { return s.model.cameras.overhead.timing.frame_rate == 480; }},
+      {"cameras.side.frame_rate", {"cameras.side.frame_rate=240"},
+       [](const Scenario& s) { return s.model.cameras.side.timing.frame_rate == 240; }},
+      {"cameras.overhead.latency", {"cameras.overhead.latency=2"},
+       [](const Scenario& s) { return s.model.cameras.overhead.timing.latency == 2; }},
+      {"cameras.side.latency", {"cameras.side.latency=3"},
+       [](const Scenario& s) { return s.model.cameras.side.timing.latency == 3; }},
+      {"cameras.joint2", {"cameras.joint2=inverse_kinematics"},
+       [](const Scenario& s) { return s.model.cameras.joint2 == vservo::Joint2From::inverse_kinematics; }},
+      {"cameras.measurement", {"cameras.measurement=rendered"}, [](const Scenario& s) { return s.model.pixels != nullptr; }},
+      {"cameras.render.overhead_size", {"cameras.render.overhead_size=[2000, 1900]"},
+       [](const Scenario& s) {
+         return render_key(s, [](RC& c) { c.overhead_width = kRenderDefault.overhead_width; }) &&
+                render_key(s, [](RC& c) { c.overhead_height = kRenderDefault.overhead_height; });
+       }},
+      {"cameras.render.side_size", {"cameras.render.side_size=[250, 1900]"},
+       [](const Scenario& s) {
+         return render_key(s, [](RC& c) { c.side_width = kRenderDefault.side_width; }) &&
+                render_key(s, [](RC& c) { c.side_height = kRenderDefault.side_height; });
+       }},
+      {"cameras.render.marker_radius", {"cameras.render.marker_radius=0.016"},
+       [](const Scenario& s) { return render_key(s, [](RC& c) { c.marker_radius = kRenderDefault.marker_radius; }); }},
+      {"cameras.render.link_width", {"cameras.render.link_width=0.003"},
+       [](const Scenario& s) { return render_key(s, [](RC& c) { c.link_width = kRenderDefault.link_width; }); }},
+      {"cameras.render.cylinder_diameter", {"cameras.render.cylinder_diameter=0.041"},
+       [](const Scenario& s) { return render_key(s, [](RC& c) { c.cylinder_diameter = kRenderDefault.cylinder_diameter; }); }},
+      {"cameras.render.ring_width", {"cameras.render.ring_width=0.0045"},
+       [](const Scenario& s) { return render_key(s, [](RC& c) { c.ring_width = kRenderDefault.ring_width; }); }},
+      {"cameras.render.blur", {"cameras.render.blur=0.7"},
+       [](const Scenario& s) { return render_key(s, [](RC& c) { c.blur_sigma = kRenderDefault.blur_sigma; }); }},
+      {"cameras.render.pixel_noise", {"cameras.render.pixel_noise=1.5"},
+       [](const Scenario& s) { return render_key(s, [](RC& c) { c.pixel_noise = kRenderDefault.pixel_noise; }); }},
+      {"cameras.render.distortion", {"cameras.render.distortion=[0.011, -0.012]"},
+       [](const Scenario& s) {
+         return render_key(s, [](RC& c) { c.k1 = kRenderDefault.k1; }) &&
+                render_key(s, [](RC& c) { c.k2 = kRenderDefault.k2; });
+       }},
+      // controller
+      {"controller.kp", {"controller.kp=[4100, 3100, 21000]"},
+       [](const Scenario& s) { return s.model.controller.kp == Vec3(4100, 3100, 21000); }},
+      {"controller.kd", {"controller.kd=[101, 102, 203]"},
+       [](const Scenario& s) { return s.model.controller.kd == Vec3(101, 102, 203); }},
+      {"controller.edot", {"controller.edot=filtered"},
+       [](const Scenario& s) { return s.model.controller.edot == vservo::EdotSource::filtered; }},
+      {"controller.filter_time_constant", {"controller.filter_time_constant=0.002"},
+       [](const Scenario& s) { return s.model.controller.filter_tau == 0.002; }},
+      // trajectory, one type at a time
+      {"trajectory.type", {"trajectory.type=traj1"}, [](const Scenario& s) { return traj_is(s, 0); }, 1},
+      {"trajectory.type", {"trajectory.type=traj2"}, [](const Scenario& s) { return traj_is(s, 1); }, 2},
+      {"trajectory.type", {"trajectory.type=traj3"}, [](const Scenario& s) { return traj_is(s, 2); }, 3},
+      {"trajectory.joint_velocity", {"trajectory.joint_velocity=[1.1, 0.9, 0.12]"},
+       [](const Scenario& s) {
+         const auto* t = std::get_if<vservo::Traj1>(&s.model.trajectory);
+         return t && t->velocity == Vec3(1.1, 0.9, 0.12);
+       }, 1},
+      {"trajectory.peak_velocity", {"trajectory.peak_velocity=[1.2, 0.8, 0.11]"},
+       [](const Scenario& s) {
+         const auto* t = std::get_if<vservo::Traj2>(&s.model.trajectory);
+         return t && t->peak_velocity == Vec3(1.2, 0.8, 0.11);
+       }, 2},
+      {"trajectory.frequency", {"trajectory.frequency=[1.3, 1.4, 1.5]"},
+       [](const Scenario& s) {
+         const auto* t = std::get_if<vservo::Traj2>(&s.model.trajectory);
+         return t && t->frequency == Vec3(1.3, 1.4, 1.5);
+       }, 2},
+      {"trajectory.center3", {"trajectory.center3=0.09"},
+       [](const Scenario& s) {
+         const auto* t = std::get_if<vservo::Traj2>(&s.model.trajectory);
+         return t && t->d3 == 0.09;
+       }, 2},
+      {"trajectory.angular_velocity", {"trajectory.angular_velocity=1.7"},
+       [](const Scenario& s) {
+         const auto* t = std::get_if<vservo::Traj3>(&s.model.trajectory);
+         return t && t->angular_velocity == 1.7;
+       }, 3},
+      {"trajectory.z_velocity", {"trajectory.z_velocity=0.13"},
+       [](const Scenario& s) {
+         const auto* t = std::get_if<vservo::Traj3>(&s.model.trajectory);
+         return t && t->z_velocity == 0.13;
+       }, 3},
+      // errors
+      {"errors.image_noise.enabled", {"errors.image_noise.enabled=true"},
+       [](const Scenario& s) { return s.model.errors.image_noise.enabled; }},
+      {"errors.image_noise.unit", {"errors.image_noise.unit=m"},
+       [](const Scenario& s) { return !s.model.errors.image_noise.in_pixels; }},
+      {"errors.image_noise.max", {"errors.image_noise.max=0.0004"},
+       [](const Scenario& s) { return s.model.errors.image_noise.max == 0.0004; }},
+      {"errors.image_noise.sigma", {"errors.image_noise.sigma=0.0001"},
+       [](const Scenario& s) { return s.model.errors.image_noise.sigma == 0.0001; }},
+      {"errors.link_length.enabled", {"errors.link_length.enabled=true"},
+       [](const Scenario& s) { return s.model.errors.link_length.enabled; }},
+      {"errors.link_length.max", {"errors.link_length.max=0.003"},
+       [](const Scenario& s) { return s.model.errors.link_length.max == 0.003; }},
+      {"errors.link_length.sigma", {"errors.link_length.sigma=0.0007"},
+       [](const Scenario& s) { return s.model.errors.link_length.sigma == 0.0007; }},
+      {"errors.link_length.redraw_period", {"errors.link_length.redraw_period=0.25"},
+       [](const Scenario& s) { return s.model.errors.link_length.redraw_period == 0.25; }},
+      {"errors.disturbance.amplitude", {"errors.disturbance.amplitude=[1, 2, 3]"},
+       [](const Scenario& s) { return s.model.errors.disturbance.amplitude == Vec3(1, 2, 3); }},
+      {"errors.disturbance.frequency", {"errors.disturbance.frequency=[4, 6, 8]"},
+       [](const Scenario& s) { return s.model.errors.disturbance.frequency == Vec3(4, 6, 8); }},
+      {"errors.disturbance.phase", {"errors.disturbance.phase=[0.1, 0.2, 0.3]"},
+       [](const Scenario& s) { return s.model.errors.disturbance.phase == Vec3(0.1, 0.2, 0.3); }},
+      // limits
+      {"limits.velocity.enabled", {"limits.velocity.enabled=true"},
+       [](const Scenario& s) { return s.model.limits.velocity_enabled; }},
+      {"limits.velocity.max", {"limits.velocity.max=[5, 5.5, 1.2]"},
+       [](const Scenario& s) { return s.model.limits.velocity == Vec3(5, 5.5, 1.2); }},
+      {"limits.torque.enabled", {"limits.torque.enabled=true"},
+       [](const Scenario& s) { return s.model.limits.torque_enabled; }},
+      {"limits.torque.max", {"limits.torque.max=[90, 95, 99]"},
+       [](const Scenario& s) { return s.model.limits.torque == Vec3(90, 95, 99); }},
+      // sensors, faults, recovery, detection
+      {"sensors.source", {"sensors.source=[sensor, camera, sensor]"},
+       [](const Scenario& s) {
+         const auto& src = s.model.sensors.source;
+         using vservo::Source;
+         return src[0] == Source::sensor && src[1] == Source::camera && src[2] == Source::sensor;
+       }},
+      {"sensors.resolution", {"sensors.resolution=[1000, 2000, 3000]"},
+       [](const Scenario& s) { return s.model.sensors.resolution == Vec3(1000, 2000, 3000); }},
+      {"sensors.noise", {"sensors.noise=[1.0e-5, 2.0e-5, 3.0e-5]"},
+       [](const Scenario& s) { return s.model.sensors.noise == Vec3(1e-5, 2e-5, 3e-5); }},
+      {"faults", {"faults=[{}, {}]"}, [](const Scenario& s) { return s.model.faults.list.size() == 2; }},
+      {"faults[i].joint", {"faults.0.joint=3", "faults.1.joint=1"},
+       [](const Scenario& s) { return s.model.faults.list.at(0).joint == 2 && s.model.faults.list.at(1).joint == 0; }},
+      {"faults[i].time", {"faults.0.time=0.6", "faults.1.time=0.9"},
+       [](const Scenario& s) { return s.model.faults.list.at(0).time == 0.6 && s.model.faults.list.at(1).time == 0.9; }},
+      {"faults[i].mode", {"faults.0.mode=drift", "faults.1.mode=bias"},
+       [](const Scenario& s) {
+         return s.model.faults.list.at(0).mode == vservo::FaultMode::drift &&
+                s.model.faults.list.at(1).mode == vservo::FaultMode::bias;
+       }},
+      {"faults[i].value", {"faults.0.value=0.002", "faults.1.value=-0.003"},
+       [](const Scenario& s) { return s.model.faults.list.at(0).value == 0.002 && s.model.faults.list.at(1).value == -0.003; }},
+      {"faults[i].probability", {"faults.0.probability=0.25", "faults.1.probability=0.75"},
+       [](const Scenario& s) {
+         return s.model.faults.list.at(0).probability == 0.25 && s.model.faults.list.at(1).probability == 0.75;
+       }},
+      {"recovery.policy", {"recovery.policy=partial"},
+       [](const Scenario& s) { return s.model.faults.recovery.policy == vservo::RecoveryPolicy::partial; }},
+      {"recovery.trigger", {"recovery.trigger=detection"}, [](const Scenario& s) { return s.model.faults.recovery.on_detection; }},
+      {"recovery.time", {"recovery.time=1.25"}, [](const Scenario& s) { return s.model.faults.recovery.time == 1.25; }},
+      {"recovery.decel_time", {"recovery.decel_time=0.75"},
+       [](const Scenario& s) { return s.model.faults.recovery.decel_time == 0.75; }},
+      {"recovery.stop_speed", {"recovery.stop_speed=[0.002, 0.003, 0.004]"},
+       [](const Scenario& s) { return s.model.faults.recovery.stop_speed == Vec3(0.002, 0.003, 0.004); }},
+      {"recovery.stop_uses_camera", {"recovery.stop_uses_camera=true"},
+       [](const Scenario& s) { return s.model.faults.recovery.stop_uses_camera; }},
+      {"detection.enabled", {"detection.enabled=true"}, [](const Scenario& s) { return s.model.faults.detection.enabled; }},
+      {"detection.threshold", {"detection.threshold=[0.01, 0.02, 0.03]"},
+       [](const Scenario& s) { return s.model.faults.detection.threshold == Vec3(0.01, 0.02, 0.03); }},
+      {"detection.samples", {"detection.samples=5"}, [](const Scenario& s) { return s.model.faults.detection.samples == 5; }},
+      // simulation
+      {"simulation.step", {"simulation.step=2.0e-4"}, [](const Scenario& s) { return s.model.sim.dt == 2e-4; }},
+      {"simulation.duration", {"simulation.duration=3"}, [](const Scenario& s) { return s.model.sim.duration == 3; }},
+      {"simulation.integrator", {"simulation.integrator=rk4"},
+       [](const Scenario& s) { return s.model.sim.integrator == vservo::Integrator::rk4; }},
+      {"simulation.max_velocity", {"simulation.max_velocity=5000"},
+       [](const Scenario& s) { return s.model.sim.max_velocity == 5000; }},
+      // initial
+      {"initial.q", {"initial.q=[0.1, 0.2, 0.05]"},
+       [](const Scenario& s) { return s.model.sim.has_initial && s.model.sim.q0 == Vec3(0.1, 0.2, 0.05); }},
+      {"initial.qd", {"initial.qd=[0.3, 0.4, 0.06]"},
+       [](const Scenario& s) { return s.model.sim.has_initial && s.model.sim.qd0 == Vec3(0.3, 0.4, 0.06); }},
+      // output
+      {"output.file", {"output.file=probe.csv"}, [](const Scenario& s) { return s.output.file == "probe.csv"; }},
+      {"output.log_every", {"output.log_every=3"}, [](const Scenario& s) { return s.output.log_every == 3; }},
+      // metrics
+      {"metrics.transient", {"metrics.transient=0.75"}, [](const Scenario& s) { return s.model.metrics.transient == 0.75; }},
+      {"metrics.settling_band", {"metrics.settling_band=[0.004, 0.005, 0.006]"},
+       [](const Scenario& s) { return s.model.metrics.settling_band == Vec3(0.004, 0.005, 0.006); }},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("every documented key reaches its Model field", "[scenario]") {
+  const std::vector<KeyCheck> checks = key_checks();
+  std::set<std::string> checked;
+  for (const KeyCheck& c : checks) checked.insert(c.key);
+
+  // The keys checked are the schema page's keys, no more, no fewer.
+  const std::set<std::string> documented = documented_keys();
+  CHECK(documented.size() > 80);
+  for (const auto& k : documented) {
+    INFO("documented key " << k << " is not checked here");
+    CHECK(checked.count(k) == 1);
+  }
+  for (const auto& k : checked) {
+    INFO("key " << k << " is checked here but not documented");
+    CHECK(documented.count(k) == 1);
+  }
+
+  for (int type = 1; type <= 3; ++type) {
+    std::vector<std::string> sets;
+    for (const KeyCheck& c : checks)
+      if (c.traj == 0 || c.traj == type) sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+    const vservo::Scenario sc = vservo::scenario_from_text("", "probe.yaml", sets);
+    // Every key the loader recorded is one checked here.
+    std::set<std::string> resolved;
+    leaf_keys(sc.resolved, "", resolved);
+    for (const auto& k : resolved) {
+      INFO("trajectory type " << type << ": the loader reads " << k << ", not checked here");
+      CHECK(checked.count(k) == 1);
+    }
+    for (const KeyCheck& c : checks) {
+      if (c.traj != 0 && c.traj != type) continue;
+      INFO("trajectory type " << type << ": " << c.key);
+      CHECK(c.ok(sc));
+    }
+  }
 }

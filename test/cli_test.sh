@@ -19,6 +19,70 @@ out=$work/run/t3.csv
 [ "$(head -c 2 "$out")" = "t," ] && ok || bad "CSV header"
 rows=$(($(wc -l < "$out") - 1)); [ "$rows" -eq 625 ] && ok || bad "rows: $rows, want 5000/8"
 ls "$work/run" | grep -q tmp && bad "temporary file left" || ok
+# The run's numbers (traj3.yaml: heavy set, default gains, no noise). The last row is step
+# 4992 = 624 x 8. TRAJ3's q3 is the triangle wave v t up to its turn at 2 s; through the IK's
+# round trip (z = d1 - q3, q3 = d1 - z) it costs at most 2 ulp of d1 = 0.877 m, 2.2e-16 m
+# (measured 4e-17). Joint 3 is decoupled (M33 = m3, N3 = -g m3): moving at constant qd3 = v > 0
+# it settles where kp3 e = -(m3 g - b3), e_ss = -1.10125 mm. The image error the PD sees differs
+# from e_true by at most p2 (two half-pixel roundings); the loop m3 s^2 + kd3 s + kp3 passes it
+# with an impulse response of L1 norm (1 + r) / (1 - r) = 1.525, r = exp(-pi z / sqrt(1 - z^2))
+# the overshoot ratio of z = kd3 / (2 sqrt(kp3 m3)) = 0.447: |e_true3 - e_ss| <= 1.525 p2
+# (the transient is down by exp(-40 / s x 0.5 s) = 2e-9). Measured: 3.6 um. The pixel columns
+# are the camera model of the joint columns: K = K0 + round(z / p2), I1 = I0 + round(a1 cos q1 /
+# p), ... (no noise; exact integers). The sidecar: 625 rows, 5000 steps, seed 1; e3 = (K - K_des)
+# p2 up to two roundings of d1 - K p2, so max |e3| is whole side pixels within 2 ulp(d1) / p2
+# = 4.4e-13 px (measured 1.1e-13).
+python3 - "$out" "${out%.csv}.json" <<'PY' && ok || bad "run: the trace's and the sidecar's numbers"
+import csv, json, math, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+side = json.load(open(sys.argv[2]))
+last = rows[-1]
+f = lambda k: float(last[k])
+dt, v, d1, a1, a2, p, p2, I0 = 1e-4, 0.1, 0.877, 0.425, 0.375, 0.001, 0.0005, 1024.0
+m3, g, b3, kp3, kd3 = 2.5, 9.81, 2.5, 20000.0, 200.0
+assert f("t") == 4992 * dt, f("t")
+assert abs(f("q_des3") - v * f("t")) <= 2.2e-16, f("q_des3")
+e_ss = -(m3 * g - b3) / kp3
+z = kd3 / (2 * math.sqrt(kp3 * m3))
+r = math.exp(-math.pi * z / math.sqrt(1 - z * z))
+assert abs(f("e_true3") - e_ss) <= (1 + r) / (1 - r) * p2, f("e_true3")
+assert f("e_true3") == f("q_des3") - f("q3")
+assert f("K") == round((d1 - f("q3")) / p2) and f("K_des") == round((d1 - f("q_des3")) / p2)
+assert f("I1") == I0 + round(a1 * math.cos(f("q1")) / p) and f("J1") == I0 + round(a1 * math.sin(f("q1")) / p)
+assert f("I2") == I0 + round((a1 * math.cos(f("q1")) + a2 * math.cos(f("q1") - f("q2"))) / p)
+assert f("J2") == I0 + round((a1 * math.sin(f("q1")) + a2 * math.sin(f("q1") - f("q2"))) / p)
+m = side["metrics"]
+assert side["rows"] == len(rows) == 625 and m["steps"] == 5000 and side["seed"] == 1, side["rows"]
+px = m["max_abs_e"][2] / p2
+assert px >= 1 and abs(px - round(px)) <= 4.4e-13, px
+PY
+# The printed summary: each metric row is the sidecar's value through %12.6g (the same printf
+# format in Python: the same text, nothing to tolerate); with torque limits, so that every
+# row shows (time saturated), over 1 s, so that the rows after the 0.5 s transient are not 0.
+"$sim" run "$src/scenarios/traj3.yaml" --out "$work/run/sum.csv" --set simulation.duration=1 \
+  --set limits.torque.enabled=true --set 'limits.torque.max=[60, 100, 30]' > "$work/run/sum.txt" && ok || bad "run with a summary"
+python3 - "$work/run/sum.txt" "$work/run/sum.json" <<'PY' && ok || bad "run: the printed summary differs from the sidecar"
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+m = json.load(open(sys.argv[2]))["metrics"]
+labels = {"max |e| (image)": "max_abs_e", "RMS e (image)": "rms_e", "max |e_true|": "max_abs_e_true",
+          "max |e_true|, t >= 0.5 s": "max_abs_e_true_after", "settling time (band)": "settling_time",
+          "peak |tau|": "peak_abs_tau", "peak |tau|, t >= 0.5 s": "peak_abs_tau_after",
+          "time saturated": "saturated_time"}
+seen = set()
+for line in lines:
+    label = line[2:28].strip()
+    if label not in labels:
+        continue
+    key = labels[label]
+    want = ["%.6g" % (float("nan") if x is None else x) for x in m[key]]
+    assert line[28:].split()[:3] == want, (line, want)
+    assert key not in seen
+    seen.add(key)
+assert seen == set(labels.values()), seen
+assert m["saturated_time"][0] > 0 and m["max_abs_e_true_after"][1] > 0, m
+assert lines[1].startswith("  %d steps of 0.0001 s" % m["steps"]) and m["steps"] == 10000, lines[1]
+PY
 
 # Same scenario, same bytes: CSV and sidecar (run from two folders with the same relative path).
 mkdir -p "$work/a" "$work/b"
@@ -75,6 +139,36 @@ if command -v parallel >/dev/null; then
 else
   bad "GNU parallel missing (scripts/setup.sh installs it)"
 fi
+# The summary's numbers are the single runs': run 4 is grid point 4 / 2 = 2 (kp.0 = 4000,
+# kd.1 = 50: the last axis fastest) with seed index 0, the scenario's seed 1. Its row, in the
+# summary and in the merged shards (run 4 is shard 2's), holds the sidecar's metrics of
+# `vservo-sim run` with those --set, exactly (both print shortest round-trip numbers), and no
+# other row does. (Rows of seed index 1 cannot be rerun so: their seeds are past the loader's
+# 2^53, see test_readback.cpp.)
+"$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.05 --set errors.image_noise.enabled=true \
+  --set controller.kp.0=4000 --set controller.kd.1=50 --out "$work/sw_run4.csv" -q && ok || bad "single run of sweep run 4"
+for summary in "$work/sw1/summary.csv" "$work/merged/summary.csv"; do
+  python3 - "$summary" "$work/sw_run4.json" <<'PY' && ok || bad "$summary: run 4 is not the single run's numbers"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+side = json.load(open(sys.argv[2]))
+m = side["metrics"]
+def matches(row):
+    for key, value in m.items():
+        if isinstance(value, list):
+            for i, x in enumerate(value):
+                got = row[key + str(i + 1)]
+                if got != "nan" if x is None else float(got) != x:
+                    return False
+    return all(row[k] == str(m[k]) for k in ("false_alarms", "steps")) and row["diverged"] == "0"
+assert len(rows) == 8
+run4 = [r for r in rows if r["run"] == "4"][0]
+assert run4["controller.kp.0"] == "4000" and run4["controller.kd.1"] == "50", run4
+assert run4["seed"] == str(side["seed"]) == "1", run4["seed"]
+assert m["steps"] == 500 and m["max_abs_e"][0] > 0
+assert [r["run"] for r in rows if matches(r)] == ["4"], [r["run"] for r in rows if matches(r)]
+PY
+done
 long=("$src/scenarios/traj3.yaml" --grid controller.kp.0=2000,3000,4000,5000 --seeds 24 -q
       --set errors.image_noise.enabled=true --set simulation.duration=4)
 "$sim" sweep "${long[@]}" --out "$work/full" --jobs 2
@@ -100,6 +194,44 @@ err=$("$sim" run "$src/scenarios/traj3.yaml" --snapshot t=soon --out "$work/vid/
 [ $rc -eq 2 ] && [ ! -e "$work/vid/bad.csv" ] && ok || bad "bad snapshot: rc $rc '$err'"
 
 "$sim" validate "$src/scenarios/traj2.yaml" >/dev/null && ok || bad "validate"
+# validate counts round(duration / step) steps: round(0.37 s / 1e-4 s) = 3700.
+v=$("$sim" validate "$src/scenarios/traj2.yaml" --set simulation.duration=0.37) &&
+  [ "$v" = "$src/scenarios/traj2.yaml: ok (traj2, 3700 steps)" ] && ok || bad "validate: '$v'"
+# --version is the project's version (CMakeLists.txt).
+want=$(sed -n 's/^project(vservo-sim VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")
+[ -n "$want" ] && [ "$("$sim" --version)" = "vservo-sim $want" ] && ok || bad "--version is not $want"
+# config prints the scenario as run: a --set value resolved in place (one element of a list),
+# and a default computed from another key: image_noise.sigma = max / 3 (the same division in
+# Python's doubles); the numbers read back exactly (shortest round-trip text).
+"$sim" config "$src/scenarios/traj3.yaml" --set controller.kp.1=3210 --set errors.image_noise.max=0.6 \
+  > "$work/config.yaml" && ok || bad "config exit code"
+python3 - "$work/config.yaml" <<'PY' && ok || bad "config: the resolved values"
+import sys, yaml
+c = yaml.safe_load(open(sys.argv[1]))
+assert c["controller"]["kp"] == [4000.0, 3210.0, 20000.0], c["controller"]
+assert c["errors"]["image_noise"]["max"] == 0.6
+assert c["errors"]["image_noise"]["sigma"] == 0.6 / 3, c["errors"]["image_noise"]
+assert c["robot"]["masses"] == [10.0, 5.0, 2.5] and c["trajectory"]["angular_velocity"] == 1.5707963267948966
+assert c["simulation"]["step"] == 1e-4 and c["output"]["log_every"] == 8 and c["seed"] == 1
+PY
+# columns lists the CSV's columns in file order with the units the sidecar gives them.
+"$sim" columns > "$work/columns.txt" && ok || bad "columns exit code"
+python3 - "$work/columns.txt" "$out" "${out%.csv}.json" <<'PY' && ok || bad "columns: not the CSV's columns and units"
+import json, sys
+def name_unit(line):  # "%-12s %-24s %s": a name of 12 or more characters pushes the rest right
+    name = line.split()[0]
+    return name, line[max(len(name), 12) + 1:][:24].strip()
+listed = [name_unit(line) for line in open(sys.argv[1])]
+header = open(sys.argv[2]).readline().strip().split(",")
+side = json.load(open(sys.argv[3]))
+assert [n for n, _ in listed] == header, [n for n, _ in listed]
+assert listed == [(c["name"], c["unit"]) for c in side["columns"]]
+u = dict(listed)
+assert u["qd3"] == "m/s" and u["qdd1"] == "rad/s^2" and u["tau2"] == "N m" and u["K"] == "px", u
+# t, 17 per-joint triples (q_des ... residual), 2 frame indices, 10 image coordinates,
+# 2 true lengths, 6 end point coordinates
+assert len(header) == 1 + 17 * 3 + 2 + 10 + 2 + 6, len(header)
+PY
 
 # Hardening (issue 9). Command-line mistakes: exit 2, one line, the program's own form.
 check_cli() {  # expected-substring args...

@@ -118,6 +118,16 @@ check_bad "cameras.overhead.pixel_size" "$src/scenarios/traj1.yaml" --set camera
 err=$("$sim" run "$src/scenarios/traj1.yaml" --out "$work/div.csv" -q \
       --set 'controller.kd=[1e6, 1e6, 1e6]' 2>&1); rc=$?
 [ $rc -eq 3 ] && [[ $err == *diverged* ]] && [ "$(wc -l < "$work/div.csv")" -ge 2 ] && ok || bad "divergence: rc $rc '$err'"
+# The rows kept are those of the steps integrated: steps 0, 8, 16, ... below the sidecar's steps.
+python3 - "$work/div.csv" "$work/div.json" "$err" <<'PY' && ok || bad "divergence: rows, steps and message"
+import json, sys
+rows = open(sys.argv[1]).read().splitlines()[1:]
+side = json.load(open(sys.argv[2]))
+m = side["metrics"]
+assert m["diverged"] is True and m["failed"] is False and m["steps"] >= 1, m
+assert len(rows) == side["rows"] == (m["steps"] + 7) // 8, (len(rows), m["steps"])
+assert m["divergence"].startswith("simulation diverged at t = ") and m["divergence"] in sys.argv[3], m["divergence"]
+PY
 
 # Interrupted: no file under the final name, no temporary left.
 mkdir -p "$work/int"

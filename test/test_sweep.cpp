@@ -55,8 +55,10 @@ TEST_CASE("grid and range axes parse into their values", "[sweep]") {
   CHECK(g.key == "controller.kp.0");
   CHECK(g.values == std::vector<std::string>{"1", "2", "3"});
   const auto r = vservo::parse_range("simulation.step=2e-4:2e-5:-6e-5");
-  CHECK(r.values.size() == 4);  // 2e-4, 1.4e-4, 8e-5, 2e-5: the stop is reached
-  CHECK(std::stod(r.values.back()) == Approx(2e-5));
+  // 2e-4, 1.4e-4, 8e-5, 2e-5: the stop is reached, and each value is the decimal itself (the
+  // sum start + i step rounded to 12 digits, then printed shortest), not merely close to it.
+  CHECK(r.values == std::vector<std::string>{"2e-04", "0.00014", "8e-05", "2e-05"});
+  CHECK(std::stod(r.values.back()) == 2e-5);
   // Range values print as the decimals a user would write, not 0.30000000000000004.
   CHECK(vservo::parse_range("a=0.1:0.3:0.1").values == std::vector<std::string>{"0.1", "0.2", "0.3"});
   int k = 0, n = 0;

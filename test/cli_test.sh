@@ -59,12 +59,37 @@ PY
 # The printed summary: each metric row is the sidecar's value through %12.6g (the same printf
 # format in Python: the same text, nothing to tolerate); with torque limits, so that every
 # row shows (time saturated), over 1 s, so that the rows after the 0.5 s transient are not 0.
+# Every step logged: the sidecar's metrics are recomputed from the trace by their definitions
+# (docs/scenario-schema.md#sidecar), in the engine's order of operations: exactly equal.
 "$sim" run "$src/scenarios/traj3.yaml" --out "$work/run/sum.csv" --set simulation.duration=1 \
-  --set limits.torque.enabled=true --set 'limits.torque.max=[60, 100, 30]' > "$work/run/sum.txt" && ok || bad "run with a summary"
-python3 - "$work/run/sum.txt" "$work/run/sum.json" <<'PY' && ok || bad "run: the printed summary differs from the sidecar"
-import json, sys
-lines = open(sys.argv[1]).read().splitlines()
+  --set output.log_every=1 --set limits.torque.enabled=true --set 'limits.torque.max=[60, 100, 30]' \
+  > "$work/run/sum.txt" && ok || bad "run with a summary"
+python3 - "$work/run/sum.csv" "$work/run/sum.json" "$work/run/sum.txt" <<'PY' && ok || bad "run: the sidecar's metrics are not the trace's or the printed ones"
+import csv, json, math, sys
+rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1], newline=""))]
 m = json.load(open(sys.argv[2]))["metrics"]
+dt, transient, band, limit = 1e-4, 0.5, 0.003, [60, 100, 30]
+assert len(rows) == m["steps"] == 10000
+for i in range(3):
+    j = str(i + 1)
+    e = [r["e" + j] for r in rows]
+    et = [abs(r["e_true" + j]) for r in rows]
+    tau = [abs(r["tau" + j]) for r in rows]
+    after = [r["t"] >= transient for r in rows]
+    ss = 0.0
+    for x in e:
+        ss += x * x
+    outside = [r["t"] for r in rows if abs(r["e_true" + j]) > band]
+    settle = 0.0 if not outside else (None if outside[-1] >= rows[-1]["t"] else outside[-1] + dt)
+    want = {"max_abs_e": max(abs(x) for x in e), "rms_e": math.sqrt(ss / len(rows)),
+            "max_abs_e_true": max(et), "max_abs_e_true_after": max(x for x, a in zip(et, after) if a),
+            "peak_abs_tau": max(tau), "peak_abs_tau_after": max(x for x, a in zip(tau, after) if a),
+            "settling_time": settle, "saturated_time": sum(r["sat" + j] for r in rows) * dt,
+            "fault_detected_at": None}
+    for key, value in want.items():
+        assert m[key][i] == value, (key, i, m[key][i], value)
+    assert all((r["sat" + j] == 1) == (abs(r["tau" + j]) == limit[i]) for r in rows)
+lines = open(sys.argv[3]).read().splitlines()
 labels = {"max |e| (image)": "max_abs_e", "RMS e (image)": "rms_e", "max |e_true|": "max_abs_e_true",
           "max |e_true|, t >= 0.5 s": "max_abs_e_true_after", "settling time (band)": "settling_time",
           "peak |tau|": "peak_abs_tau", "peak |tau|, t >= 0.5 s": "peak_abs_tau_after",
@@ -157,11 +182,9 @@ fi
 # 2^53, see test_readback.cpp.)
 "$sim" run "$src/scenarios/traj3.yaml" --set simulation.duration=0.05 --set errors.image_noise.enabled=true \
   --set controller.kp.0=4000 --set controller.kd.1=50 --out "$work/sw_run4.csv" -q && ok || bad "single run of sweep run 4"
-for summary in "$work/sw1/summary.csv" "$work/merged/summary.csv"; do
-  python3 - "$summary" "$work/sw_run4.json" <<'PY' && ok || bad "$summary: run 4 is not the single run's numbers"
+python3 - "$work/sw_run4.json" "$work/sw1/summary.csv" "$work/merged/summary.csv" <<'PY' && ok || bad "sweep, merge: run 4 is not the single run's numbers"
 import csv, json, sys
-rows = list(csv.DictReader(open(sys.argv[1], newline="")))
-side = json.load(open(sys.argv[2]))
+side = json.load(open(sys.argv[1]))
 m = side["metrics"]
 def matches(row):
     for key, value in m.items():
@@ -171,14 +194,15 @@ def matches(row):
                 if got != "nan" if x is None else float(got) != x:
                     return False
     return all(row[k] == str(m[k]) for k in ("false_alarms", "steps")) and row["diverged"] == "0"
-assert len(rows) == 8
-run4 = [r for r in rows if r["run"] == "4"][0]
-assert run4["controller.kp.0"] == "4000" and run4["controller.kd.1"] == "50", run4
-assert run4["seed"] == str(side["seed"]) == "1", run4["seed"]
 assert m["steps"] == 500 and m["max_abs_e"][0] > 0
-assert [r["run"] for r in rows if matches(r)] == ["4"], [r["run"] for r in rows if matches(r)]
+for summary in sys.argv[2:]:
+    rows = list(csv.DictReader(open(summary, newline="")))
+    assert len(rows) == 8, summary
+    run4 = [r for r in rows if r["run"] == "4"][0]
+    assert run4["controller.kp.0"] == "4000" and run4["controller.kd.1"] == "50", run4
+    assert run4["seed"] == str(side["seed"]) == "1", run4["seed"]
+    assert [r["run"] for r in rows if matches(r)] == ["4"], (summary, [r["run"] for r in rows if matches(r)])
 PY
-done
 long=("$src/scenarios/traj3.yaml" --grid controller.kp.0=2000,3000,4000,5000 --seeds 24 -q
       --set errors.image_noise.enabled=true --set simulation.duration=4)
 "$sim" sweep "${long[@]}" --out "$work/full" --jobs 2
@@ -212,32 +236,45 @@ want=$(sed -n 's/^project(vservo-sim VERSION \([0-9.]*\).*/\1/p' "$src/CMakeList
 [ -n "$want" ] && [ "$("$sim" --version)" = "vservo-sim $want" ] && ok || bad "--version is not $want"
 # config prints the scenario as run: a --set value resolved in place (one element of a list),
 # and a default computed from another key: image_noise.sigma = max / 3 (the same division in
-# Python's doubles); the numbers read back exactly (shortest round-trip text).
+# Python's doubles); the numbers read back exactly (shortest round-trip text). columns lists
+# the CSV's columns in file order with the units the sidecar and the schema page give them.
 "$sim" config "$src/scenarios/traj3.yaml" --set controller.kp.1=3210 --set errors.image_noise.max=0.6 \
   > "$work/config.yaml" && ok || bad "config exit code"
-python3 - "$work/config.yaml" <<'PY' && ok || bad "config: the resolved values"
-import sys, yaml
+"$sim" columns > "$work/columns.txt" && ok || bad "columns exit code"
+python3 - "$work/config.yaml" "$work/columns.txt" "$out" "${out%.csv}.json" "$src/docs/scenario-schema.md" <<'PY' && ok || bad "config's values or columns' names and units"
+import json, sys, yaml
 c = yaml.safe_load(open(sys.argv[1]))
 assert c["controller"]["kp"] == [4000.0, 3210.0, 20000.0], c["controller"]
 assert c["errors"]["image_noise"]["max"] == 0.6
 assert c["errors"]["image_noise"]["sigma"] == 0.6 / 3, c["errors"]["image_noise"]
 assert c["robot"]["masses"] == [10.0, 5.0, 2.5] and c["trajectory"]["angular_velocity"] == 1.5707963267948966
 assert c["simulation"]["step"] == 1e-4 and c["output"]["log_every"] == 8 and c["seed"] == 1
-PY
-# columns lists the CSV's columns in file order with the units the sidecar gives them.
-"$sim" columns > "$work/columns.txt" && ok || bad "columns exit code"
-python3 - "$work/columns.txt" "$out" "${out%.csv}.json" <<'PY' && ok || bad "columns: not the CSV's columns and units"
-import json, sys
+
 def name_unit(line):  # "%-12s %-24s %s": a name of 12 or more characters pushes the rest right
     name = line.split()[0]
     return name, line[max(len(name), 12) + 1:][:24].strip()
-listed = [name_unit(line) for line in open(sys.argv[1])]
-header = open(sys.argv[2]).readline().strip().split(",")
-side = json.load(open(sys.argv[3]))
+listed = [name_unit(line) for line in open(sys.argv[2])]
+header = open(sys.argv[3]).readline().strip().split(",")
+side = json.load(open(sys.argv[4]))
 assert [n for n, _ in listed] == header, [n for n, _ in listed]
 assert listed == [(c["name"], c["unit"]) for c in side["columns"]]
-u = dict(listed)
-assert u["qd3"] == "m/s" and u["qdd1"] == "rad/s^2" and u["tau2"] == "N m" and u["K"] == "px", u
+# The units are the schema page's: "| `qd1..3` | rad/s, rad/s, m/s |" is qd1 rad/s, ..., qd3 m/s.
+doc = open(sys.argv[5]).read()
+table = doc[doc.index("\n## CSV columns"):]
+table = table[:table.index("\n## ", 1)]
+documented = {}
+for line in table.splitlines():
+    if not line.startswith("| `"):
+        continue
+    cells = [c.strip() for c in line.split("|")]
+    units = [x.strip() for x in cells[2].split(",")]
+    for name in cells[1].replace("`", "").split(", "):
+        if name.endswith("1..3"):
+            for i in range(3):
+                documented[name[:-4] + str(i + 1)] = units[i] if len(units) == 3 else units[0]
+        else:
+            documented[name] = units[0]
+assert dict(listed) == documented, set(dict(listed).items()) ^ set(documented.items())
 # t, 17 per-joint triples (q_des ... residual), 2 frame indices, 10 image coordinates,
 # 2 true lengths, 6 end point coordinates
 assert len(header) == 1 + 17 * 3 + 2 + 10 + 2 + 6, len(header)

@@ -305,6 +305,14 @@ struct OwnMetrics {
   }
 };
 
+// "key=value" for a --set (appended: GCC 12 warns wrongly on "literal" + std::string).
+std::string assign(const char* key, const std::string& value) {
+  std::string s = key;
+  s += '=';
+  s += value;
+  return s;
+}
+
 // Exactly equal, NaN equal to NaN.
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
@@ -544,29 +552,37 @@ TEST_CASE("a diverged run's sidecar says so, with the steps and rows it kept", "
 
 TEST_CASE("each sweep summary row reads back as the single run of its grid point and seed",
           "[readback][sweep]") {
+  // Two axes, two seeds: a detection threshold that gives false alarms (1e-6 rad on joint 1)
+  // or the derived one (0), a divergence bound the arm passes early (0.5 rad/s, m/s) or the
+  // default; so that the false_alarms, diverged and steps columns differ from row to row too.
   TempDir dir;
   vservo::SweepSpec spec;
   spec.scenario = std::string(VSERVO_SOURCE_DIR) + "/scenarios/" + kBusyFile;
   spec.sets = kBusy;
   spec.sets.push_back("simulation.duration=1.7");  // past the detection (after 1.5 s)
-  spec.axes = {vservo::parse_grid("controller.kp.0=15000,20000")};
+  spec.sets.push_back("detection.threshold=[0, 0, 0]");  // derived, for the axis to index
+  const std::vector<std::string> threshold = {"0", "1.0e-6"}, vmax = {"10000", "0.5"};
+  spec.axes = {vservo::parse_grid("detection.threshold.0=0,1.0e-6"),
+               vservo::parse_grid("simulation.max_velocity=10000,0.5")};
   spec.seeds = 2;
   spec.keep_traces = true;
   const vservo::Sweep sweep(spec);
   vservo::run_sweep(sweep, dir.path / "sw", 2, false, nullptr, nullptr);
   const Table t = read_table(dir.path / "sw" / "summary.csv");
-  REQUIRE(t.rows.size() == 4);
+  REQUIRE(t.rows.size() == 8);
 
-  const std::vector<std::string> kp = {"15000", "20000"};
-  std::vector<std::uint64_t> seeds(4);
-  std::vector<double> e1(4);
+  std::vector<std::uint64_t> seeds(8);
+  std::set<std::string> false_alarms, diverged, steps;
+  bool alarms_not_diverged = false;
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const auto& row = t.rows[k];
     const auto field = [&](const std::string& name) { return row[t.col(name)]; };
     INFO("summary row " << k);
-    // Run k is grid point k / 2 (the last axis fastest, seeds fastest of all), seed k % 2.
+    // Run k is grid point k / 2 (seeds fastest), of which the last axis varies fastest.
+    const std::size_t point = k / 2;
     CHECK(field("run") == std::to_string(k));
-    CHECK(field("controller.kp.0") == kp[k / 2]);
+    CHECK(field("detection.threshold.0") == threshold[point / 2]);
+    CHECK(field("simulation.max_velocity") == vmax[point % 2]);
     seeds[k] = std::stoull(field("seed"));
     CHECK(seeds[k] == vservo::sweep_seed(kSeed, static_cast<long>(k % 2)));
 
@@ -574,7 +590,8 @@ TEST_CASE("each sweep summary row reads back as the single run of its grid point
     // summary's seed in the model (the loader refuses seeds past 2^53, which sweep seeds are:
     // see the test below).
     std::vector<std::string> sets = spec.sets;
-    sets.push_back("controller.kp.0=" + kp[k / 2]);
+    sets.push_back(assign("detection.threshold.0", threshold[point / 2]));
+    sets.push_back(assign("simulation.max_velocity", vmax[point % 2]));
     Scenario single = shipped(kBusyFile, sets);
     single.model.seed = seeds[k];
     const RunResult r = vservo::run(single.model, 1000000, nullptr);
@@ -588,8 +605,12 @@ TEST_CASE("each sweep summary row reads back as the single run of its grid point
     CHECK(field("diverged") == (r.diverged ? "1" : "0"));
     CHECK(field("failed") == (r.failed ? "1" : "0"));
     CHECK(field("steps") == std::to_string(r.steps));
-    CHECK(r.steps == 17000);
-    e1[k] = number(field("max_abs_e1"));
+    CHECK(r.diverged == (point % 2 == 1));
+    CHECK((r.steps == 17000) == !r.diverged);
+    false_alarms.insert(field("false_alarms"));
+    alarms_not_diverged |= field("false_alarms") != field("diverged");
+    diverged.insert(field("diverged"));
+    steps.insert(field("steps"));
 
     // The kept trace's sidecar is that run's too.
     char trace[32];
@@ -598,13 +619,21 @@ TEST_CASE("each sweep summary row reads back as the single run of its grid point
     CHECK(j.at("seed") == seeds[k]);
     CHECK(json_vec(j.at("metrics").at("max_abs_e_true")) == r.metrics.max_abs_e_true);
   }
-  // Common random numbers: every grid point has the same seeds, the first the scenario's own;
-  // and the seeds and the points change the numbers, so a row taken from another run shows.
+  // Common random numbers: every grid point has the same seeds, the first the scenario's own.
+  for (std::size_t k = 2; k < 8; ++k) CHECK(seeds[k] == seeds[k % 2]);
   CHECK(seeds[0] == kSeed);
-  CHECK(seeds[2] == seeds[0]);
-  CHECK(seeds[3] == seeds[1]);
   CHECK(seeds[1] != seeds[0]);
-  CHECK(std::set<double>(e1.begin(), e1.end()).size() == 4);
+  // The rows differ: a row taken from another run, or a column from another, shows.
+  for (std::size_t a = 0; a < 8; ++a)
+    for (std::size_t b = a + 1; b < 8; ++b) {
+      INFO("rows " << a << " and " << b);
+      CHECK(std::vector<std::string>(t.rows[a].begin() + 4, t.rows[a].end()) !=
+            std::vector<std::string>(t.rows[b].begin() + 4, t.rows[b].end()));
+    }
+  CHECK(false_alarms.size() >= 2);
+  CHECK(diverged == std::set<std::string>{"0", "1"});
+  CHECK(steps.size() >= 2);
+  CHECK(alarms_not_diverged);  // a swap of the two columns shows
 }
 
 TEST_CASE("a sweep run reproduces from its kept trace's sidecar and from its summary seed",
@@ -633,7 +662,7 @@ TEST_CASE("a sweep run reproduces from its kept trace's sidecar and from its sum
     const bool same_trace = slurp(dir.path / (std::string(name) + "_again.csv")) == slurp(trace.string() + ".csv");
     CHECK(same_trace);
     std::vector<std::string> sets = spec.sets;
-    sets.push_back("seed=" + seed);
+    sets.push_back(assign("seed", seed));
     CHECK_NOTHROW(shipped("traj3.yaml", sets));
   }
 }

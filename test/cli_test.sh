@@ -2,7 +2,10 @@
 # End-to-end checks of the vservo-sim binary: exit codes, one-line errors, files written
 # (or not), byte-identical reruns. Usage: cli_test.sh VSERVO_SIM SOURCE_DIR
 set -u
-sim=$1; src=$2
+# Absolute: some checks run from other folders (given relative, e.g. build/vservo-sim ., they
+# would name nothing there).
+sim=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); src=$(cd "$2" && pwd) ||
+  { echo "FAIL: $2: no such folder"; echo "0 passed, 1 failed"; exit 1; }
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 fails=0; passes=0
 ok()  { passes=$((passes + 1)); }

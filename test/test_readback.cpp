@@ -37,12 +37,12 @@ using vservo::test::TempDir;
 
 // Fig 6.3-2 with fault detection, everything that fills a column switched on, so that no two
 // columns hold the same numbers (a swapped pair of columns must show): image noise, link-length
-// error redrawn every 0.5 s, a disturbance of its own frequency per joint, torque limits each joint reaches at a
-// different time, encoders and sensor noise, a fault on every joint from its own time (joint
-// 1's bias is below the detector's threshold, joint 3 is measured by the camera, so both stay
-// harmless), cameras at their own frame rates and latencies; 2.2 s, so that q3's triangle
-// wave turns at the stroke end (t = 2 s). log_every 7 (odd, not the default
-// 8): an off-by-one in the row spacing shows.
+// error redrawn every 0.5 s, a disturbance of its own frequency per joint, torque limits each
+// joint reaches at a different time, encoders and sensor noise, a fault on every joint from
+// its own time (joint 1's bias is below the detector's threshold, joint 3 is measured by the
+// camera, so both stay harmless), cameras at their own frame rates and latencies; 2.2 s, so
+// that q3's triangle wave turns at the stroke end (t = 2 s). log_every 7 (odd, not the
+// default 8): an off-by-one in the row spacing shows.
 constexpr long kLogEvery = 7;
 constexpr std::uint64_t kSeed = 5;
 const std::vector<std::string> kBusy = {

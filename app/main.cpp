@@ -2,10 +2,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -281,8 +283,11 @@ int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
 }
 
 int cmd_columns() {
+  int width = 0;
   for (const vservo::Column& c : vservo::csv_columns())
-    std::printf("%-12s %-24s %s\n", c.name, c.unit, c.what);
+    width = std::max(width, static_cast<int>(std::strlen(c.name)));
+  for (const vservo::Column& c : vservo::csv_columns())
+    std::printf("%-*s %-24s %s\n", width, c.name, c.unit, c.what);
   return 0;
 }
 

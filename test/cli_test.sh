@@ -245,17 +245,40 @@ want=$(sed -n 's/^project(vservo-sim VERSION \([0-9.]*\).*/\1/p' "$src/CMakeList
   > "$work/config.yaml" && ok || bad "config exit code"
 "$sim" columns > "$work/columns.txt" && ok || bad "columns exit code"
 python3 - "$work/config.yaml" "$work/columns.txt" "$out" "${out%.csv}.json" "$src/docs/scenario-schema.md" <<'PY' && ok || bad "config's values or columns' names and units"
-import json, sys, yaml
-c = yaml.safe_load(open(sys.argv[1]))
+import json, sys
+
+def block_yaml(path):  # the subset `config` writes: nested maps, scalars, flow lists, ~
+    def scalar(s):
+        if s == "~": return None
+        if s.startswith("["): return [scalar(x.strip()) for x in s[1:-1].split(",") if x.strip()]
+        try: return float(s) if any(ch in s for ch in ".eE") or s in ("nan", "inf") else int(s)
+        except ValueError: return s.strip('"')
+    root = {}
+    stack = [(-1, root)]
+    for line in open(path):
+        if not line.strip() or line.startswith(("#", "---", "...")): continue
+        indent = len(line) - len(line.lstrip())
+        key, _, value = line.strip().partition(":")
+        while stack[-1][0] >= indent: stack.pop()
+        parent = stack[-1][1]
+        if value.strip(): parent[key] = scalar(value.strip())
+        else:
+            parent[key] = {}
+            stack.append((indent, parent[key]))
+    return root
+
+c = block_yaml(sys.argv[1])
 assert c["controller"]["kp"] == [4000.0, 3210.0, 20000.0], c["controller"]
 assert c["errors"]["image_noise"]["max"] == 0.6
 assert c["errors"]["image_noise"]["sigma"] == 0.6 / 3, c["errors"]["image_noise"]
 assert c["robot"]["masses"] == [10.0, 5.0, 2.5] and c["trajectory"]["angular_velocity"] == 1.5707963267948966
 assert c["simulation"]["step"] == 1e-4 and c["output"]["log_every"] == 8 and c["seed"] == 1
 
-def name_unit(line):  # "%-12s %-24s %s": a name of 12 or more characters pushes the rest right
+width = max(len(line.split()[0]) for line in open(sys.argv[2]))
+def name_unit(line):  # "%-Ws %-24s %s", W the longest name: the units line up in one column
     name = line.split()[0]
-    return name, line[max(len(name), 12) + 1:][:24].strip()
+    assert line[width] == " " and line[width + 1] != " ", line
+    return name, line[width + 1:][:24].strip()
 listed = [name_unit(line) for line in open(sys.argv[2])]
 header = open(sys.argv[3]).readline().strip().split(",")
 side = json.load(open(sys.argv[4]))

@@ -381,10 +381,12 @@ Scenario Sweep::scenario_of(std::size_t i) const {
     cfg::apply_override(tree, spec_.axes[a].key + "=" + run.values[a],
                         word.rfind("--", 0) == 0 ? word : flag + ": axis");
   }
-  Scenario sc = decode_scenario(tree, spec_.scenario);
-  sc.model.seed = run.seed;
-  sc.resolved["seed"] = run.seed;  // a kept trace's sidecar reruns this run, not the base seed
-  return sc;
+  // The run's seed through the loader, as a --set: the model and the resolved parameters (a
+  // kept trace's sidecar) both get it.
+  std::string seed = "seed=";
+  seed += std::to_string(run.seed);
+  cfg::apply_override(tree, seed, "sweep seed");
+  return decode_scenario(tree, spec_.scenario);
 }
 
 std::vector<std::string> Sweep::header() const {

@@ -4,49 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <vector>
 
 #include "sim/simulation.hpp"
 
+#include "metrics_replay.hpp"
 #include "support.hpp"
 
-namespace {
-
 using vservo::test::model_of;
-using vservo::Vec3;
-
-struct Recomputed {
-  long samples = 0;
-  Vec3 max_e = Vec3::Zero(), sum_sq = Vec3::Zero(), max_true = Vec3::Zero();
-  Vec3 max_true_after = Vec3::Zero(), max_tau = Vec3::Zero(), max_tau_after = Vec3::Zero();
-  Vec3 last_outside = Vec3::Constant(-1), saturated = Vec3::Zero();
-  double t_last = 0;
-};
-
-Recomputed recompute(const vservo::Model& m, vservo::RunResult& r) {
-  Recomputed c;
-  r = vservo::run(m, 1, [&](const vservo::State& s) {
-    ++c.samples;
-    c.t_last = s.t;
-    for (int i = 0; i < 3; ++i) {
-      const double e = std::abs(s.e[i]), et = std::abs(s.ref.q[i] - s.q[i]);
-      c.max_e[i] = std::max(c.max_e[i], e);
-      c.sum_sq[i] += s.e[i] * s.e[i];
-      c.max_true[i] = std::max(c.max_true[i], et);
-      c.max_tau[i] = std::max(c.max_tau[i], std::abs(s.tau[i]));
-      if (s.t >= m.metrics.transient) {
-        c.max_true_after[i] = std::max(c.max_true_after[i], et);
-        c.max_tau_after[i] = std::max(c.max_tau_after[i], std::abs(s.tau[i]));
-      }
-      if (et > m.metrics.settling_band[i]) c.last_outside[i] = s.t;
-      if (m.limits.torque_enabled && std::abs(s.tau_cmd[i]) > m.limits.torque[i])
-        c.saturated[i] += 1;
-    }
-  });
-  return c;
-}
-
-}  // namespace
 
 TEST_CASE("the metrics are their definitions over every step of the run", "[metrics]") {
   // A torque-limited TRAJ1 (saturating at the start, then settling), 1.5 s: every metric is
@@ -56,29 +20,29 @@ TEST_CASE("the metrics are their definitions over every step of the run", "[metr
       "traj1.yaml", {"limits.torque.enabled=true", "limits.torque.max=[40, 30, 60]",
                      "simulation.duration=1.5", "metrics.transient=0.05",
                      "metrics.settling_band=[0.002, 0.004, 0.0003]"});
-  vservo::RunResult r;
-  const Recomputed c = recompute(m, r);
+  vservo::test::OwnMetrics c;
+  const vservo::RunResult r = vservo::run(m, 1, [&](const vservo::State& s) { c.add(m, s); });
   const vservo::Metrics& got = r.metrics;
-  REQUIRE(got.samples == c.samples);
-  REQUIRE(c.samples == 15000);
+  REQUIRE(got.samples == c.n);
+  REQUIRE(c.n == 15000);
   for (int i = 0; i < 3; ++i) {
     INFO("joint " << i + 1);
     CHECK(got.max_abs_e[i] == c.max_e[i]);
-    CHECK(got.rms_e()[i] == std::sqrt(c.sum_sq[i] / static_cast<double>(c.samples)));
+    CHECK(got.rms_e()[i] == std::sqrt(c.sum_sq[i] / static_cast<double>(c.n)));
     CHECK(got.max_abs_e_true[i] == c.max_true[i]);
     CHECK(got.max_abs_e_true_after[i] == c.max_true_after[i]);
     CHECK(got.max_abs_tau[i] == c.max_tau[i]);
     CHECK(got.max_abs_tau_after[i] == c.max_tau_after[i]);
-    CHECK(got.saturated_time()[i] == c.saturated[i] * m.sim.dt);
+    CHECK(got.saturated_time()[i] == c.sat_steps[i] * m.sim.dt);
     const double settled = got.settling_time()[i];
-    if (c.last_outside[i] < 0) CHECK(settled == 0.0);
-    else if (c.last_outside[i] >= c.t_last) CHECK(std::isnan(settled));
-    else CHECK(settled == c.last_outside[i] + m.sim.dt);
+    if (c.last_out[i] < 0) CHECK(settled == 0.0);
+    else if (c.last_out[i] >= c.t_last) CHECK(std::isnan(settled));
+    else CHECK(settled == c.last_out[i] + m.sim.dt);
   }
   // The run is what the metrics are meant to tell apart: joints 1 and 2 saturate at the start,
   // joint 1 still past the transient (until about 0.1 s), joint 1 settles.
-  CHECK(c.saturated[0] > 0);
-  CHECK(c.saturated[1] > 0);
+  CHECK(c.sat_steps[0] > 0);
+  CHECK(c.sat_steps[1] > 0);
   CHECK(c.max_tau_after[0] == m.limits.torque[0]);
   CHECK(got.settling_time()[0] > 0.0);
   CHECK(got.settling_time()[0] < 1.5);

@@ -156,7 +156,7 @@ State initial_state(const Model& m) {
 
 void State::resize(int n) {
   for (JointVec* v : {&q, &qd, &q_img, &q_des_img, &q_sens, &qd_sens, &qd_vel, &q_sens_prev, &residual, &q_held, &e,
-                      &edot, &e_prev, &tau_cmd, &tau, &tau_dist, &qdd, &ref.q, &ref.qd,
+                      &edot, &e_prev, &tau_cmd, &tau, &qd_ref, &integral, &tau_dist, &qdd, &ref.q, &ref.qd,
                       &ref_switch.q, &ref_switch.qd})
     v->setZero(n);
   detected.setConstant(n, -1.0);

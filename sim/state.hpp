@@ -39,6 +39,9 @@ struct ControlMemory {
   JointVec tau_cmd;  // law output before saturation, N m or N
   JointVec tau;      // applied (saturated) torques/forces over the next step
   PerJoint<Source> source_prev{};  // each joint's source at the previous step
+  JointVec qd_ref;    // velocity laws: joint-velocity reference, rad/s or m/s
+  JointVec integral;  // inner loop: integral of qd_ref - qd (a position error), rad or m
+  std::shared_ptr<RobotData> law_data;  // the law's scratch space (ControlLaw::make_data)
 };
 
 // What a controller sees: time, the reference, delivered images (as joint values), sensor

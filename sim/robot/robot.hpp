@@ -84,6 +84,15 @@ class RobotModel {
   virtual JointVec inverse_dynamics(RobotData& d, const JointVec& q, const JointVec& qd,
                                     const JointVec& qdd) const = 0;
 
+  // A kinematic (velocity-controlled) robot has no dynamics: the commanded joint velocity is
+  // its velocity, and integrate() moves it exactly over a step. Its dynamics functions throw
+  // std::logic_error. Every other robot integrates its dynamics in the engine's integrator.
+  virtual bool kinematic() const { return false; }
+  // (q, qd held over dt) => q after dt; kinematic robots only
+  virtual JointVec integrate(const JointVec& q, const JointVec& qd, double dt) const {
+    return q + dt * qd;
+  }
+
   // Parameters a scenario may offset for the true robot, and their nominal values.
   virtual std::vector<std::string> parameter_names() const = 0;
   virtual double parameter(std::string_view name) const = 0;

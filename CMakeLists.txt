@@ -44,7 +44,8 @@ add_subdirectory(vision)
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
             io/sidecar.cpp io/sweep.cpp io/video.cpp
-            io/process.cpp io/metric_table.cpp io/robot_description.cpp)
+            io/process.cpp io/metric_table.cpp io/robot_description.cpp
+            io/decode/control.cpp io/decode/cameras.cpp)
 add_library(vservo::io ALIAS vservo_io)
 target_include_directories(vservo_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)

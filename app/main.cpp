@@ -288,11 +288,13 @@ int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
   return 0;
 }
 
-int cmd_columns() {
+// The thesis SCARA's columns, or with a scenario a run's own (its joints, its cameras).
+int cmd_columns(const std::string& file, const std::vector<std::string>& sets) {
+  const std::vector<vservo::Column> cols =
+      file.empty() ? vservo::csv_columns() : vservo::csv_columns(vservo::load_scenario(file, sets).model);
   int width = 0;
-  for (const vservo::Column& c : vservo::csv_columns())
-    width = std::max(width, static_cast<int>(c.name.size()));
-  for (const vservo::Column& c : vservo::csv_columns())
+  for (const vservo::Column& c : cols) width = std::max(width, static_cast<int>(c.name.size()));
+  for (const vservo::Column& c : cols)
     std::printf("%-*s %-24s %s\n", width, c.name.c_str(), c.unit.c_str(), c.what);
   return 0;
 }
@@ -340,6 +342,9 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
 
   CLI::App* columns = app.add_subcommand("columns", "List the CSV columns with their units");
+  columns->add_option("scenario", file, "Scenario YAML file (default: the thesis SCARA's columns)");
+  columns->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
+      ->allow_extra_args(false);
 
   CLI::App* config = app.add_subcommand(
       "config", "Print the scenario as run: every key resolved (YAML; runs to the same bytes)");
@@ -384,7 +389,7 @@ int main(int argc, char** argv) {
   try {
     if (*run)
       return cmd_run(file, sets, out.empty() ? std::nullopt : std::optional(out), quiet, view);
-    if (*columns) return cmd_columns();
+    if (*columns) return cmd_columns(file, sets);
     if (*config) return cmd_config(file, sets);
     if (*sweep) return cmd_sweep(sw, seeds_opt->count() > 0);
     if (*merge) return cmd_merge(merge_dirs, merge_out);

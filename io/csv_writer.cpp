@@ -96,6 +96,54 @@ const char* joint_unit(JointKind k, JointQuantity q) {
   return "";
 }
 
+namespace {
+
+// A listed camera's column: camera c, feature f, entry k of its value (kSeen: visibility),
+// of the delivered image or (kDesired) of the desired one, packed into Column::joint.
+constexpr int kSeen = 4, kDesired = 8;
+int image_key(std::size_t c, std::size_t f, int k) {
+  return static_cast<int>(c << 20 | f << 4) | k;
+}
+double image_value(const State& s, int key) {
+  const auto c = static_cast<std::size_t>(key >> 20);
+  const auto f = static_cast<std::size_t>((key >> 4) & 0xffff);
+  const int k = key & 0xf;
+  const FeatureImage& im = (k & kDesired ? s.images_des : s.images)[c][f];
+  if ((k & ~kDesired) == kSeen) return im.visible ? 1.0 : 0.0;
+  return im.value[static_cast<std::size_t>(k & 3)];
+}
+
+void add_image_columns(const FeatureVision& v, std::vector<Column>& cols) {
+  struct Entry {
+    const char* suffix;
+    const char* unit;
+    const char* what;
+  };
+  static constexpr Entry kPoint[] = {{"u", "px", "point's column"}, {"v", "px", "point's row"}};
+  static constexpr Entry kSegment[] = {{"u", "px", "segment centre's column"},
+                                       {"v", "px", "segment centre's row"},
+                                       {"length", "px", "segment's image length"},
+                                       {"angle", "rad", "segment's image direction atan2(dv, du)"}};
+  static constexpr Entry kLine[] = {{"rho", "px", "line's distance from the image origin"},
+                                    {"theta", "rad", "line's normal direction"}};
+  for (std::size_t c = 0; c < v.cameras().size(); ++c)
+    for (std::size_t f = 0; f < v.scene().size(); ++f) {
+      const std::string stem = v.cameras()[c].name + "_" + v.scene()[f].name + "_";
+      const std::size_t shape = v.scene()[f].shape.index();
+      const Entry* e = shape == 0 ? kPoint : shape == 1 ? kSegment : kLine;
+      const int n = shape == 1 ? 4 : 2;
+      for (int k = 0; k < n; ++k) {
+        cols.push_back({stem + e[k].suffix, e[k].unit, e[k].what, image_value, image_key(c, f, k)});
+        cols.push_back({stem + e[k].suffix + "_des", e[k].unit, e[k].what, image_value,
+                        image_key(c, f, k | kDesired)});
+      }
+      cols.push_back({stem + "seen", "1", "1 if the camera sees the feature, else 0", image_value,
+                      image_key(c, f, kSeen)});
+    }
+}
+
+}  // namespace
+
 std::vector<Column> csv_columns(const Model& m) {
   std::vector<Column> cols;
   for (const ColumnSpec& c : kColumns) {
@@ -109,6 +157,7 @@ std::vector<Column> csv_columns(const Model& m) {
                       c.fixed_unit ? c.fixed_unit : joint_unit(m.joint_kind(i), c.quantity),
                       c.what, c.get, i});
   }
+  if (m.vision) add_image_columns(*m.vision, cols);
   return cols;
 }
 

@@ -2,8 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "io/decode/components.hpp"
+#include "io/reader.hpp"
 #include "io/robot_description.hpp"
 #include "sim/estimators/puma_lines_vision.hpp"
+#include "sim/robot/free_body.hpp"
 #include "sim/robot/kdl_chain.hpp"
 #include "sim/simulation.hpp"
 #include "vision/render.hpp"
@@ -22,319 +25,7 @@ namespace vservo {
 
 namespace {
 
-using cfg::Node;
-using Kind = cfg::Node::Kind;
-
-// The admissible range of a number.
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;  // lo itself excluded
-
-  bool contains(double v) const { return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi; }
-  std::string describe() const {
-    std::ostringstream os;
-    if (std::isinf(lo) && std::isinf(hi)) return "a finite number";
-    if (std::isinf(hi)) {
-      os << "a number " << (lo_open ? "> " : ">= ") << lo;
-    } else {
-      os << "a number in " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-    }
-    return os.str();
-  }
-};
-constexpr Range kAny{};
-constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true};
-constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false};
-constexpr long kMaxExactInteger = 1L << 53;
-// Pixel sizes from 1 nm to 1 m per pixel keep every image coordinate of a reachable point far
-// inside the range where rounding through a 64-bit integer is exact.
-constexpr Range kPixelSize{1e-9, 1.0};
-constexpr Range kImageCentre{-1e9, 1e9};
-
-std::string show(const Node& n) {
-  switch (n.kind) {
-    case Kind::scalar: return cfg::quote(n.scalar);
-    case Kind::sequence: return "a list";
-    case Kind::map: return "a map";
-    default: return "nothing";
-  }
-}
-
-bool parse_double(const std::string& s, double& v) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  const auto [p, ec] = std::from_chars(b, e, v);
-  return ec == std::errc() && p == e;
-}
-
-// Reads one map of the tree, key by key, into the engine's structs; records every value it
-// hands out (defaults too) in `out`, and reports keys it was never asked for.
-class Reader {
- public:
-  Reader(const Node* node, const Node& anchor, std::string path, nlohmann::json& out)
-      : node_(node), anchor_(anchor), path_(std::move(path)), out_(out) {
-    if (node_ && node_->kind == Kind::null) node_ = nullptr;  // "section:" left empty
-    if (node_ && node_->kind != Kind::map) cfg::fail(*node_, path_, "expected a map, got " + show(*node_));
-    if (!out_.is_object()) out_ = nlohmann::json::object();
-  }
-
-  bool has(std::string_view key) const { return node_ && node_->find(key); }
-
-  double number(const char* key, double def, Range r = kAny) {
-    const Node* n = lookup(key);
-    const double v = n ? to_number(*n, sub(key), r) : def;
-    out_[key] = v;
-    return v;
-  }
-
-  // A whole number in [lo, hi] (hi at most 2^53: every such integer is exact as a double).
-  long integer(const char* key, long def, long lo, long hi = kMaxExactInteger) {
-    const Node* n = lookup(key);
-    long v = def;
-    if (n) v = to_integer(*n, sub(key), lo, hi);
-    out_[key] = v;
-    return v;
-  }
-
-  // A number that may be absent (recorded as null): `def` stands for "absent".
-  double optional_number(const char* key, double def, Range r) {
-    const Node* n = lookup(key);
-    if (!n) {
-      out_[key] = nullptr;
-      return def;
-    }
-    const double v = to_number(*n, sub(key), r);
-    out_[key] = v;
-    return v;
-  }
-
-  // A list of N whole numbers in [lo, hi].
-  template <int N>
-  std::array<long, N> integers(const char* key, const std::array<long, N>& def, long lo, long hi) {
-    const Node* n = lookup(key);
-    std::array<long, N> v = def;
-    if (n) {
-      expect_list(*n, key, N);
-      for (int i = 0; i < N; ++i)
-        v[static_cast<std::size_t>(i)] = to_integer(n->seq[static_cast<std::size_t>(i)],
-                                                    sub(key) + "[" + std::to_string(i) + "]", lo, hi);
-    }
-    out_[key] = v;
-    return v;
-  }
-
-  template <int N>
-  Eigen::Matrix<double, N, 1> vector(const char* key, const Eigen::Matrix<double, N, 1>& def,
-                                     Range r = kAny) {
-    const Node* n = lookup(key);
-    Eigen::Matrix<double, N, 1> v = def;
-    if (n) {
-      expect_list(*n, key, N);
-      for (int i = 0; i < N; ++i)
-        v[i] = to_number(n->seq[static_cast<std::size_t>(i)],
-                         sub(key) + "[" + std::to_string(i) + "]", r);
-    }
-    out_[key] = std::vector<double>(v.data(), v.data() + N);
-    return v;
-  }
-
-  // One number per joint of an n-joint robot. A default of another size (the thesis
-  // SCARA's three) does not fit: the key must then be given.
-  JointVec joint_vector(const char* key, const JointVec& def, int n, Range r = kAny) {
-    const Node* node = lookup(key);
-    JointVec v = def;
-    if (node) {
-      expect_list(*node, key, n);
-      v.resize(n);
-      for (int i = 0; i < n; ++i)
-        v[i] = to_number(node->seq[static_cast<std::size_t>(i)],
-                         sub(key) + "[" + std::to_string(i) + "]", r);
-    } else if (def.size() != n) {
-      // A default the same for every joint holds for any number of them.
-      if (def.size() == 0 || def.maxCoeff() != def.minCoeff())
-        cfg::fail(anchor(), sub(key),
-                  "missing: the robot has " + std::to_string(n) + " joints, give one value per joint");
-      v = JointVec::Constant(n, def[0]);
-    }
-    out_[key] = std::vector<double>(v.data(), v.data() + n);
-    return v;
-  }
-
-  bool boolean(const char* key, bool def) {
-    const Node* n = lookup(key);
-    bool v = def;
-    if (n) {
-      if (n->kind == Kind::scalar && (n->scalar == "true" || n->scalar == "True"))
-        v = true;
-      else if (n->kind == Kind::scalar && (n->scalar == "false" || n->scalar == "False"))
-        v = false;
-      else
-        cfg::fail(*n, sub(key), "expected true or false, got " + show(*n));
-    }
-    out_[key] = v;
-    return v;
-  }
-
-  std::string text(const char* key, const std::string& def) {
-    const Node* n = lookup(key);
-    std::string v = def;
-    if (n) {
-      if (n->kind != Kind::scalar) cfg::fail(*n, sub(key), "expected a text, got " + show(*n));
-      v = n->scalar;
-    }
-    out_[key] = v;
-    return v;
-  }
-
-  template <class E>
-  E choice(const char* key, E def, std::initializer_list<std::pair<const char*, E>> options) {
-    const Node* n = lookup(key);
-    const char* name = nullptr;
-    for (const auto& [s, e] : options)
-      if (e == def) name = s;
-    E v = def;
-    if (n) {
-      std::string valid;
-      bool found = false;
-      for (const auto& [s, e] : options) {
-        valid += (valid.empty() ? "" : ", ") + std::string(s);
-        if (n->kind == Kind::scalar && n->scalar == s) {
-          v = e;
-          name = s;
-          found = true;
-        }
-      }
-      if (!found) cfg::fail(*n, sub(key), "expected one of " + valid + ", got " + show(*n));
-    }
-    out_[key] = name;
-    return v;
-  }
-
-  // The maps of a list under `key` ("key: [{...}, {...}]"), each as a Reader.
-  std::vector<Reader> items(const char* key) {
-    const Node* n = lookup(key);
-    std::vector<Reader> out;
-    if (!n) return out;
-    if (n->kind != Kind::sequence) cfg::fail(*n, sub(key), "expected a list, got " + show(*n));
-    nlohmann::json& arr = out_[key] = nlohmann::json::array();
-    for (std::size_t i = 0; i < n->seq.size(); ++i) arr.push_back(nlohmann::json::object());
-    for (std::size_t i = 0; i < n->seq.size(); ++i)
-      out.emplace_back(&n->seq[i], n->seq[i], sub(key) + "[" + std::to_string(i) + "]", arr[i]);
-    return out;
-  }
-
-  // Per-joint choices: a list of one name per joint (default: every joint `v[0]`'s).
-  template <class E>
-  void joint_choices(const char* key, std::vector<E>& v, int joints,
-                     std::initializer_list<std::pair<const char*, E>> options) {
-    const Node* n = lookup(key);
-    nlohmann::json names = nlohmann::json::array();
-    const auto count = static_cast<std::size_t>(joints);
-    if (n && (n->kind != Kind::sequence || n->seq.size() != count))
-      cfg::fail(*n, sub(key), "expected a list of " + std::to_string(joints) + " names, got " + show(*n));
-    v.resize(count, v.empty() ? options.begin()->second : v[0]);
-    for (std::size_t i = 0; i < count; ++i) {
-      const Node* item = n ? &n->seq[static_cast<std::size_t>(i)] : nullptr;
-      bool found = item == nullptr;
-      std::string valid;
-      for (const auto& [s, e] : options) {
-        valid += (valid.empty() ? "" : ", ") + std::string(s);
-        if (item && item->kind == Kind::scalar && item->scalar == s) v[i] = e, found = true;
-      }
-      if (!found)
-        cfg::fail(*item, sub(key) + "[" + std::to_string(i) + "]",
-                  "expected one of " + valid + ", got " + show(*item));
-      for (const auto& [s, e] : options)
-        if (e == v[i]) {
-          names.push_back(s);
-          break;
-        }
-    }
-    out_[key] = names;
-  }
-
-  Reader section(const char* key) {
-    const Node* n = lookup(key);
-    return Reader(n, n ? *n : anchor(), sub(key), out_[key]);
-  }
-
-  // Throws for the first key of this map nobody asked for, suggesting the nearest valid one.
-  void finish() const {
-    if (!node_) return;
-    for (const auto& [key, value] : node_->map) {
-      if (seen_.count(key)) continue;
-      std::string best;
-      std::size_t best_d = std::numeric_limits<std::size_t>::max();
-      constexpr std::size_t kLongestSuggested = 64;  // longer keys are no typo of ours
-      for (const auto& s : seen_) {
-        if (key.size() > kLongestSuggested) break;
-        const std::size_t d = cfg::edit_distance(key, s);
-        if (d < best_d) best_d = d, best = s;
-      }
-      std::string msg = "unknown key";
-      const std::size_t close_enough = std::max<std::size_t>(2, key.size() / 3);
-      if (!best.empty() && best_d <= close_enough) {
-        msg += " (did you mean '" + sub(best.c_str()) + "'?)";
-      } else if (!seen_.empty()) {
-        std::string valid;
-        for (const auto& s : seen_) valid += (valid.empty() ? "" : ", ") + s;
-        msg += " (valid here: " + valid + ")";
-      }
-      cfg::fail(value, sub(cfg::printable(key).c_str()), msg);
-    }
-  }
-
-  const Node& anchor() const { return node_ ? *node_ : anchor_; }
-  const Node* node(const char* key) const { return node_ ? node_->find(key) : nullptr; }
-  std::string sub(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
-  const std::string& path() const { return path_; }
-  nlohmann::json& out() { return out_; }
-
- private:
-  const Node* lookup(const char* key) {
-    seen_.insert(key);
-    const Node* n = node_ ? node_->find(key) : nullptr;
-    return n && n->kind == Kind::null ? nullptr : n;
-  }
-
-  void expect_list(const Node& n, const char* key, int size) const {
-    if (n.kind != Kind::sequence || n.seq.size() != static_cast<std::size_t>(size))
-      cfg::fail(n, sub(key), "expected a list of " + std::to_string(size) + " numbers, got " +
-                                 (n.kind == Kind::sequence ? "a list of " + std::to_string(n.seq.size())
-                                                           : show(n)));
-  }
-
-  static long to_integer(const Node& n, const std::string& path, long lo, long hi) {
-    const double d = to_number(n, path, kAny);
-    if (d != std::floor(d)) cfg::fail(n, path, "expected a whole number, got " + show(n));
-    if (d < static_cast<double>(lo) || d > static_cast<double>(hi))
-      cfg::fail(n, path, "expected a whole number in [" + std::to_string(lo) + ", " +
-                             std::to_string(hi) + "], got " + n.scalar);
-    return static_cast<long>(d);
-  }
-
-  static double to_number(const Node& n, const std::string& path, Range r) {
-    double v = 0;
-    if (n.kind != Kind::scalar || !parse_double(n.scalar, v))
-      cfg::fail(n, path, "expected a number, got " + show(n));
-    if (!r.contains(v)) cfg::fail(n, path, "expected " + r.describe() + ", got " + n.scalar);
-    return v;
-  }
-
-  const Node* node_;
-  const Node& anchor_;
-  std::string path_;
-  nlohmann::json& out_;
-  std::set<std::string> seen_;
-};
-
-// A per-joint default that is zero: the same zeros for any joint count.
-JointVec zeros(const JointVec& def, int n) { return def.size() == n ? def : JointVec::Zero(n); }
-
-constexpr std::initializer_list<std::pair<const char*, Rounding>> kRounding = {
-    {"nearest", Rounding::nearest}, {"floor", Rounding::floor}};
+using namespace decode;
 
 // The thesis SCARA's keys (docs/model.md).
 Robot read_scara(Reader& r) {
@@ -411,10 +102,17 @@ std::vector<DhJoint> read_dh_joints(Reader& r) {
 //   scara  the thesis SCARA, analytic (the fast path) or its dynamics from a URDF through KDL
 //   urdf   a serial chain of a URDF file, through KDL
 //   dh     a serial chain from a Denavit-Hartenberg table, through KDL
+//   free_body  a kinematic (velocity-controlled) free-flying body: a camera alone, ...
 bool read_robot(Reader r, Model& m) {
-  enum class Type { scara, urdf, dh };
+  enum class Type { scara, urdf, dh, free_body };
   const Type type = r.choice("type", Type::scara,
-                             {{"scara", Type::scara}, {"urdf", Type::urdf}, {"dh", Type::dh}});
+                             {{"scara", Type::scara}, {"urdf", Type::urdf}, {"dh", Type::dh},
+                              {"free_body", Type::free_body}});
+  if (type == Type::free_body) {
+    m.arm = std::make_shared<FreeBody>();
+    r.finish();
+    return false;
+  }
   std::shared_ptr<const KdlChainRobot> arm;
   if (type == Type::scara) {
     m.robot = read_scara(r);
@@ -482,12 +180,6 @@ bool read_robot(Reader r, Model& m) {
   return type == Type::scara;
 }
 
-CameraTiming read_timing(Reader& c, CameraTiming t) {
-  constexpr Range kFrameRate{0.0, 1e9, true};  // Hz
-  t.frame_rate = c.optional_number("frame_rate", t.frame_rate, kFrameRate);  // absent: every step
-  t.latency = static_cast<int>(c.integer("latency", t.latency, 0, CameraTiming::kMaxLatency));
-  return t;
-}
 
 // The pixel pipeline of `cameras.measurement: rendered` (vision/render.hpp).
 struct RenderChoice {
@@ -620,18 +312,6 @@ Limits read_limits(Reader r, int n, const RobotModel* arm) {
   return lim;
 }
 
-Controller read_controller(Reader r, int n) {
-  Controller c;
-  c.kp = r.joint_vector("kp", c.kp, n, kNonNegative);
-  c.kd = r.joint_vector("kd", c.kd, n, kNonNegative);
-  c.edot = r.choice("edot", c.edot,
-                    {{"reference", EdotSource::reference},
-                     {"difference", EdotSource::difference},
-                     {"filtered", EdotSource::filtered}});
-  c.filter_tau = r.number("filter_time_constant", c.filter_tau, kPositive);
-  r.finish();
-  return c;
-}
 
 Trajectory read_trajectory(Reader r, int n, bool scara) {
   enum class Type { traj1, traj2, traj3, joints };
@@ -833,13 +513,20 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   sc.model.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0));
   const bool scara = read_robot(top.section("robot"), sc.model);
   RenderChoice render;
-  if (scara) {
+  // `cameras` as a map: the thesis' two cameras of the SCARA; as a list: cameras with mounts
+  // looking at the `scene`.
+  const Node* cams = top.node("cameras");
+  const bool listed = cams && cams->kind == Kind::sequence;
+  if (scara && !listed) {
     sc.model.cameras = read_cameras(top.section("cameras"), render);
   } else {
-    if (top.has("cameras"))
-      cfg::fail(*top.node("cameras"), "cameras", "the thesis cameras measure the SCARA's marks: they need robot.type: scara");
+    if (cams && !listed)
+      cfg::fail(*cams, "cameras", "the thesis cameras measure the SCARA's marks: they need robot.type: scara (or give a list of cameras)");
     sc.model.cameras.enabled = false;
   }
+  if (listed) read_camera_list(top, sc.model);
+  else if (top.has("scene"))
+    cfg::fail(*top.node("scene"), "scene", "no camera sees it: give cameras as a list");
   if (render.rendered) {
     if (const std::string bad = vision::check(render.cfg, sc.model.cameras, sc.model.robot);
         !bad.empty())
@@ -850,10 +537,10 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   else if (top.has("vision"))
     cfg::fail(*top.node("vision"), "vision", "the SCARA is measured by its thesis cameras (cameras)");
   const int n = sc.model.dof();
-  sc.model.controller = read_controller(top.section("controller"), n);
+  sc.model.limits = read_limits(top.section("limits"), n, scara ? nullptr : sc.model.arm.get());
+  read_controller(top.section("controller"), sc.model);
   sc.model.trajectory = read_trajectory(top.section("trajectory"), n, scara);
   sc.model.errors = read_errors(top.section("errors"), n);
-  sc.model.limits = read_limits(top.section("limits"), n, scara ? nullptr : sc.model.arm.get());
   const auto needs_scara = [&](const char* section, const char* key, bool on, const char* what) {
     if (!on) return;
     const Node* e = top.node(section);
@@ -862,6 +549,9 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   };
   needs_scara("errors", "link_length", sc.model.errors.link_length.enabled && sc.model.arm,
               "the link-length error is the analytic SCARA's: offset a general robot's parameters with robot.offsets");
+  needs_scara("errors", "disturbance",
+              sc.model.arm && sc.model.arm->kinematic() && !sc.model.errors.disturbance.amplitude.isZero(0.0),
+              "a disturbance is a torque: this robot is velocity-controlled");
   needs_scara("errors", "image_noise", sc.model.errors.image_noise.enabled && !scara,
               "image noise is the thesis cameras': this robot has none");
   read_fault_tolerance(top, sc.model);

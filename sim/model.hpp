@@ -237,6 +237,9 @@ struct MetricsConfig {
 
 struct PixelMeasurement;  // sim/camera.hpp
 class JointVision;        // sim/measure/joint_vision.hpp
+class ControlLaw;         // sim/control/law.hpp
+struct InnerLoop;         // sim/control/inner_loop.hpp
+class FeatureVision;      // sim/vision/feature_vision.hpp
 
 struct Model {
   std::string name;
@@ -248,8 +251,15 @@ struct Model {
   // The joints measured from camera images for a general arm (thesis 6.3's line marks, ...);
   // null: no camera measurement besides the thesis cameras of the SCARA.
   std::shared_ptr<const JointVision> joint_vision;
+  // The listed cameras and the scene they see (eye-in-hand, world targets, ...), delivered
+  // as images in the observation; null: none.
+  std::shared_ptr<const FeatureVision> vision;
   Cameras cameras;
-  Controller controller;
+  Controller controller;  // the thesis PD law (`law` null)
+  // Any other control law (controller.type); null: the thesis PD of `controller`, the fast path.
+  std::shared_ptr<const ControlLaw> law;
+  // The joint loop that tracks a velocity law's qd_ref on an arm with dynamics.
+  std::shared_ptr<const InnerLoop> inner;
   Trajectory trajectory = Traj1{};
   Errors errors;
   Limits limits;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "sim/control/inner_loop.hpp"
+#include "sim/control/law.hpp"
 #include "sim/controller.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/errors.hpp"
@@ -81,7 +83,31 @@ ImagePoints delivered_image(const Model& m, State& s) {
 
 }  // namespace
 
+namespace {
+
+// Each listed camera: a frame captured of the true robot and scene when one is due, the frame
+// `latency` frames old delivered; the desired image from the nominal robot at q_des.
+void measure_listed_cameras(const Model& m, State& s) {
+  const FeatureVision& v = *m.vision;
+  const double slack = 1e-6 * m.sim.dt;  // k dt and n / rate may differ in the last bit
+  for (std::size_t c = 0; c < v.cameras().size(); ++c) {
+    const CameraTiming& timing = v.cameras()[c].timing;
+    FrameRing<CameraImage>& ring = s.camera_frames[c];
+    const int ci = static_cast<int>(c);
+    if (s.t + slack >= ring.next_time) {
+      v.capture(ci, s.arm.get(), s.arm_data.get(), s.q, s.t, s.rng_camera, ring.slot());
+      ring.push_slot();
+      ring.next_time = timing.frame_rate > 0.0 ? static_cast<double>(ring.captured) / timing.frame_rate : s.t;
+    }
+    s.images[c] = ring.delivered(timing.latency, s.camera_frame[c]);
+    v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
+  }
+}
+
+}  // namespace
+
 void stage_measure(const Model& m, State& s) {
+  if (m.vision) measure_listed_cameras(m, s);
   if (m.joint_vision) {
     // A general arm's cameras: the true robot measured, the desired pose through the nominal.
     const bool first = s.step == 0;
@@ -107,11 +133,26 @@ void stage_measure(const Model& m, State& s) {
 }
 
 void stage_control(const Model& m, State& s) {
-  pd_control(m.controller, m.limits, m.sim.dt, s, s);  // State: an Observation, a ControlMemory
+  if (!m.law) {
+    pd_control(m.controller, m.limits, m.sim.dt, s, s);  // State: an Observation, a ControlMemory
+    return;
+  }
+  m.law->control(s, m.sim.dt, s);
+  if (m.law->command() != Command::joint_velocity) return;
+  if (s.arm->kinematic()) {
+    // qd_ref is the robot's velocity over the next step (stage_integrate): no torque.
+    s.tau_cmd.setZero();
+    s.tau.setZero();
+    return;
+  }
+  JointVec q, qd;
+  measured_joints(s, q, qd);
+  inner_loop(*m.inner, m.arm.get(), s.nominal_data.get(), m.limits, m.sim.dt, q, qd, s);
 }
 
 void stage_dynamics(const Model& m, State& s) {
   if (s.disturbed) s.tau_dist = disturbance_at(m.errors.disturbance, s.t);
+  if (s.arm && s.arm->kinematic()) return;  // velocity-controlled: qdd stays zero
   if (s.arm) {
     s.qdd = s.arm->forward_dynamics(*s.arm_data, s.q, s.qd, s.tau + s.tau_dist);
     return;
@@ -124,6 +165,15 @@ void stage_dynamics(const Model& m, State& s) {
 }
 
 void stage_integrate(const Model& m, State& s) {
+  if (s.arm && s.arm->kinematic()) {
+    // The commanded velocity held over the step, integrated exactly by the robot.
+    s.qd = s.qd_ref;
+    if (m.limits.velocity_enabled) s.qd = s.qd.cwiseMax(-m.limits.velocity).cwiseMin(m.limits.velocity);
+    s.q = s.arm->integrate(s.q, s.qd, m.sim.dt);
+    ++s.step;
+    s.t = static_cast<double>(s.step) * m.sim.dt;
+    return;
+  }
   const Plant plant = s.arm ? Plant{nullptr, s.arm.get(), s.arm_data.get()} : Plant::analytic(s.robot);
   integrate(plant, m.sim.integrator, m.limits, m.sim.dt, s);
   ++s.step;
@@ -147,6 +197,16 @@ State initial_state(const Model& m) {
   s.rng_image = Rng(m.seed, Stream::image_noise);
   s.rng_link = Rng(m.seed, Stream::link_length);
   s.rng_sensors = Rng(m.seed, Stream::sensors);
+  if (m.arm) s.nominal_data = m.arm->make_data();
+  if (m.law) s.law_data = m.law->make_data();
+  if (m.vision) {
+    const std::size_t n = m.vision->cameras().size();
+    s.rng_camera = Rng(m.seed, Stream::cameras);
+    s.camera_frames.resize(n);
+    s.camera_frame.assign(n, 0);
+    s.images.resize(n);
+    s.images_des.resize(n);
+  }
   s.sensors_exact = m.faults.list.empty() && m.sensors.resolution.isZero(0.0) &&
                     m.sensors.noise.isZero(0.0);
   s.disturbed = !m.errors.disturbance.amplitude.isZero(0.0);

@@ -3,7 +3,9 @@
 //   reference (recovery stop) -> robot (link-length error) -> measure (project, noise,
 //   digitise, recover joints) -> sense (joint sensors, faults) -> detect (residuals, switch to
 //   the camera) -> control (PD, saturation) -> dynamics (disturbance) -> integrate (velocity
-//   limits)
+//   limits). A general model runs the same stages with its components in them: listed cameras
+//   in measure, a control law and the inner joint loop in control, a kinematic robot's exact
+//   integration in integrate (docs/architecture.md).
 
 #include <cmath>
 #include <functional>
@@ -18,17 +20,22 @@ void stage_reference(const Model& m, State& s);
 // (t, rng_link) => robot: the true robot, lengths redrawn when due
 void stage_robot(const Model& m, State& s);
 // thesis cameras: (q, robot, ref.q, rng_image) => origins, img, q_img, origins_des, img_des,
-//   q_des_img; a general arm's joint vision: (q, arm, ref.q, rng_image) => q_img, q_des_img
+//   q_des_img; a general arm's joint vision: (q, arm, ref.q, rng_image) => q_img, q_des_img;
+//   listed cameras: (q, arm, t, ref.q, rng_camera, camera_frames) => camera_frames,
+//   camera_frame, images, images_des
 void stage_measure(const Model& m, State& s);
 // (q, qd, t, rng_sensors) => q_sens, qd_sens, sens_valid
 void stage_sense(const Model& m, State& s);
 // (q_sens, q_img, t) => residual, detected, source, t_switch, ref_switch; ref at the switch
 void stage_detect(const Model& m, State& s);
-// (source, q_des_img, q_img, ref, q_sens, qd_sens, qd) => e, edot, tau_cmd, tau
+// thesis PD: (source, q_des_img, q_img, ref, q_sens, qd_sens, qd_vel) => e, edot, tau_cmd, tau;
+//   a law (the Observation, law_data) => its memory, tau_cmd or qd_ref; a velocity law on an
+//   arm with dynamics, the inner loop: (qd_ref, measured q, qd, nominal_data) => integral,
+//   tau_cmd, tau
 void stage_control(const Model& m, State& s);
 // (q, qd, tau, t, robot, origins' cos/sin q2) => tau_dist, qdd
 void stage_dynamics(const Model& m, State& s);
-// (q, qd, qdd, tau, tau_dist, robot) => q, qd, step, t
+// (q, qd, qdd, tau, tau_dist, robot) => q, qd, step, t; a kinematic robot: (q, qd_ref) => q, qd
 void stage_integrate(const Model& m, State& s);
 
 // The state at t = 0: at rest at the desired pose unless the model gives q0, qd0.

@@ -4,6 +4,7 @@
 #include "sim/camera.hpp"
 #include "sim/random.hpp"
 #include "sim/trajectory.hpp"
+#include "sim/vision/feature_vision.hpp"
 
 #include <array>
 #include <memory>
@@ -11,20 +12,25 @@
 namespace vservo {
 
 // The frames a camera has captured and not yet delivered: a ring of the last latency + 1.
-struct FrameQueue {
+template <class Frame>
+struct FrameRing {
   static constexpr std::size_t kRing = 16;  // >= kMaxLatency + 1, a power of two: cheap index
   static_assert(kRing >= CameraTiming::kMaxLatency + 1);
-  std::array<ImagePoints, kRing> frames;
+  std::array<Frame, kRing> frames;
   long captured = 0;       // frames captured so far
   double next_time = 0.0;  // s, when the next frame is due
 
   // The frame `latency` frames before the newest (the first one until enough are in).
-  const ImagePoints& delivered(int latency, long& index) const {
+  const Frame& delivered(int latency, long& index) const {
     index = std::max(0L, captured - 1 - latency);
     return frames[static_cast<std::size_t>(index) & (kRing - 1)];
   }
-  void push(const ImagePoints& p) { frames[static_cast<std::size_t>(captured++) & (kRing - 1)] = p; }
+  void push(const Frame& p) { frames[static_cast<std::size_t>(captured++) & (kRing - 1)] = p; }
+  // The slot the next frame is captured into (filled in place, then push_slot()).
+  Frame& slot() { return frames[static_cast<std::size_t>(captured) & (kRing - 1)]; }
+  void push_slot() { ++captured; }
 };
+using FrameQueue = FrameRing<ImagePoints>;  // the thesis cameras' frames
 
 // One flag or index per joint (the first dof() entries are used).
 template <typename T>
@@ -56,6 +62,8 @@ struct Observation {
   JointVec qd_sens;    // velocity the sensors imply, rad/s or m/s                 (sense)
   JointVec qd_vel;     // velocity sensor reading, rad/s or m/s (sensors.velocity) (sense)
   PerJoint<Source> source{};  // what measures each joint for the controller       (detect)
+  std::vector<CameraImage> images;      // each listed camera's delivered image    (measure)
+  std::vector<CameraImage> images_des;  // each listed camera's desired image      (measure)
   int dof() const { return static_cast<int>(q_img.size()); }
 };
 
@@ -80,6 +88,10 @@ struct State : Observation, ControlMemory {  // Joint-indexed vectors have the r
   long frame_side = 0;          // index of the side frame delivered       (measure)
   ImagePoints img;          // digital coordinates of the robot, px        (measure)
   ImagePoints img_des;      // digital coordinates of the desired pose, px (measure)
+  std::vector<FrameRing<CameraImage>> camera_frames;  // each listed camera's frames (measure)
+  std::vector<long> camera_frame;  // index of the frame each listed camera delivers    (measure)
+  Rng rng_camera;                  // the listed cameras' image noise                   (measure)
+  std::shared_ptr<RobotData> nominal_data;  // the nominal arm's scratch (desired images, inner loop)
 
   JointVec q_sens_prev;            // q_sens of the previous step (difference velocity) (sense)
   PerJoint<bool> sens_valid{};     // false: no answer this sample                     (sense)

@@ -1,0 +1,173 @@
+// cameras (a list) and scene: the registry of camera models and scene features
+// (docs/scenario-schema.md#cameras-list-and-scene).
+//   camera type  pinhole | scaled_orthographic
+//   feature type point | segment | line
+#include "io/decode/components.hpp"
+
+#include <Eigen/Geometry>
+
+#include "sim/camera/orthographic.hpp"
+#include "sim/camera/pinhole_model.hpp"
+#include "sim/vision/feature_vision.hpp"
+
+namespace vservo::decode {
+
+namespace {
+
+// A name that makes CSV column names: letters, digits and '_', unique in its list.
+std::string read_name(Reader& r, std::set<std::string>& taken) {
+  const std::string name = r.text("name", "");
+  const Node* n = r.node("name");
+  const bool plain = !name.empty() && name.size() <= 64 &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                     });
+  if (!plain)
+    cfg::fail(n ? *n : r.anchor(), r.sub("name"),
+              n ? "expected a name of letters, digits and '_', up to 64, got " + cfg::quote(name)
+                : "missing: a name (letters, digits and '_')");
+  if (!taken.insert(name).second) cfg::fail(*n, r.sub("name"), "the name " + cfg::quote(name) + " is taken");
+  return name;
+}
+
+// `frame`: world (-1) or a robot frame's index.
+int read_frame(Reader& r, const Model& m) {
+  const std::string f = r.text("frame", "world");
+  if (f == "world") return -1;
+  const int i = m.arm ? m.arm->frame_index(f) : -1;
+  if (i < 0) {
+    std::string valid = "world";
+    if (m.arm)
+      for (const std::string& name : m.arm->frame_names()) valid += ", " + name;
+    cfg::fail(*r.node("frame"), r.sub("frame"), "no frame " + cfg::quote(f) + " (frames: " + valid + ")");
+  }
+  return i;
+}
+
+// translation (m) and rotation (theta-u, rad) => the pose they give
+Pose read_pose(Reader r) {
+  const Vec3 t = r.vector<3>("translation", Vec3::Zero());
+  const Vec3 w = r.vector<3>("rotation", Vec3::Zero());
+  r.finish();
+  Pose p = Pose::Identity();
+  p.translation() = t;
+  if (w.norm() > 0.0) p.linear() = Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
+  return p;
+}
+
+CameraSpec read_camera(Reader& c, const Model& m, std::set<std::string>& names) {
+  CameraSpec cam;
+  cam.name = read_name(c, names);
+  enum class Type { pinhole, scaled_orthographic };
+  const Type type = c.choice("type", Type::pinhole,
+                             {{"pinhole", Type::pinhole}, {"scaled_orthographic", Type::scaled_orthographic}});
+  constexpr long kMaxSide = 1 << 16;  // px
+  if (type == Type::pinhole) {
+    PinholeIntrinsics k;
+    const auto size = c.integers<2>("size", {long{k.width}, long{k.height}}, 1, kMaxSide);
+    k.width = static_cast<int>(size[0]);
+    k.height = static_cast<int>(size[1]);
+    const Vec2 f = c.vector<2>("focal_length", Vec2(k.fx, k.fy), kPositive);
+    k.fx = f[0], k.fy = f[1];
+    const Vec2 ctr = c.vector<2>("center", Vec2(0.5 * k.width, 0.5 * k.height), kImageCentre);
+    k.cx = ctr[0], k.cy = ctr[1];
+    k.skew = c.number("skew", k.skew);
+    // OpenCV's order: k1, k2, p1, p2, k3
+    const Eigen::Matrix<double, 5, 1> d =
+        c.vector<5>("distortion", Eigen::Matrix<double, 5, 1>::Zero(), Range{-10.0, 10.0});
+    k.k1 = d[0], k.k2 = d[1], k.p1 = d[2], k.p2 = d[3], k.k3 = d[4];
+    const double near = c.number("near", 1e-3, kPositive);
+    cam.nominal = std::make_shared<PinholeModel>(k, near);
+  } else {
+    OrthographicIntrinsics k;
+    const auto size = c.integers<2>("size", {long{k.width}, long{k.height}}, 1, kMaxSide);
+    k.width = static_cast<int>(size[0]);
+    k.height = static_cast<int>(size[1]);
+    k.pixel_size = c.number("pixel_size", k.pixel_size, kPixelSize);
+    const Vec2 ctr = c.vector<2>("center", Vec2(0.5 * k.width, 0.5 * k.height), kImageCentre);
+    k.u0 = ctr[0], k.v0 = ctr[1];
+    cam.nominal = std::make_shared<ScaledOrthographicModel>(k);
+  }
+  {
+    Reader mt = c.section("mount");
+    cam.mount_nominal.frame = read_frame(mt, m);
+    cam.mount_nominal.frame_T_camera = read_pose(mt.section("pose"));
+    mt.finish();
+  }
+  cam.timing = read_timing(c, cam.timing);
+  cam.digitise = c.boolean("digitise", cam.digitise);
+  cam.rounding = c.choice("rounding", cam.rounding, kRounding);
+  {
+    Reader nz = c.section("noise");
+    cam.noise_sigma = nz.number("sigma", 0.0, kNonNegative);
+    cam.noise_max = nz.number("max", 3.0 * cam.noise_sigma, kNonNegative);
+    nz.finish();
+  }
+  // The true camera: the model's parameters and the mount offset (calibration error).
+  cam.actual = cam.nominal;
+  cam.mount_actual = cam.mount_nominal;
+  if (c.has("error")) {
+    Reader e = c.section("error");
+    std::vector<ParameterOffset> off;
+    for (const std::string& p : cam.nominal->parameter_names())
+      if (e.has(p)) off.push_back({p, e.number(p.c_str(), 0.0)});
+    const Pose d = read_pose(e.section("mount"));
+    e.finish();
+    cam.actual = cam.nominal->with_offsets(off);
+    cam.mount_actual.frame_T_camera = cam.mount_nominal.frame_T_camera * d;
+  }
+  c.finish();
+  return cam;
+}
+
+SceneFeature read_feature(Reader& r, const Model& m, std::set<std::string>& names) {
+  SceneFeature f;
+  f.name = read_name(r, names);
+  enum class Type { point, segment, line };
+  const Type type = r.choice("type", Type::point,
+                             {{"point", Type::point}, {"segment", Type::segment}, {"line", Type::line}});
+  switch (type) {
+    case Type::point: f.shape = ScenePoint{r.vector<3>("point", Vec3::Zero())}; break;
+    case Type::segment:
+      f.shape = SceneSegment{r.vector<3>("a", Vec3::Zero()), r.vector<3>("b", Vec3::UnitX())};
+      break;
+    case Type::line: {
+      const Vec3 dir = r.vector<3>("direction", Vec3::UnitX());
+      if (dir.norm() == 0.0) cfg::fail(*r.node("direction"), r.sub("direction"), "expected a non-zero direction");
+      f.shape = SceneLine{r.vector<3>("point", Vec3::Zero()), dir};
+      break;
+    }
+  }
+  f.frame = read_frame(r, m);
+  if (f.frame < 0) {
+    f.target.pose0 = read_pose(r.section("pose"));
+    f.target.velocity = r.vector<3>("velocity", Vec3::Zero());
+    f.target.angular_velocity = r.vector<3>("angular_velocity", Vec3::Zero());
+  }
+  r.finish();
+  return f;
+}
+
+}  // namespace
+
+void read_camera_list(Reader& top, Model& m) {
+  const Node* cams = top.node("cameras");
+  const Node* scene = top.node("scene");
+  if (!m.arm) cfg::fail(*cams, "cameras", "a list of cameras needs a general robot (robot.type urdf, dh or free_body)");
+  std::vector<CameraSpec> cameras;
+  std::set<std::string> names;
+  for (Reader& c : top.items("cameras")) cameras.push_back(read_camera(c, m, names));
+  std::vector<SceneFeature> features;
+  std::set<std::string> feature_names;
+  for (Reader& f : top.items("scene")) features.push_back(read_feature(f, m, feature_names));
+  if (cameras.empty()) cfg::fail(*cams, "cameras", "expected at least one camera");
+  if (features.empty())
+    cfg::fail(scene ? *scene : *cams, "scene", "missing: the features the cameras see (a list)");
+  try {
+    m.vision = std::make_shared<FeatureVision>(std::move(cameras), std::move(features));
+  } catch (const std::exception& e) {
+    cfg::fail(*cams, "cameras", e.what());
+  }
+}
+
+}  // namespace vservo::decode

@@ -1,0 +1,26 @@
+#pragma once
+// The inner joint loop of a velocity law on an arm with dynamics (docs/control-laws.md): a
+// PI on the joint-velocity error with the nominal robot's gravity fed forward,
+//   tau_cmd = g(q) + kv (qd_ref - qd) + ki integral(qd_ref - qd) dt,
+// saturated at the torque limits as the PD law is.
+
+#include "sim/model.hpp"
+#include "sim/state.hpp"
+
+namespace vservo {
+
+struct InnerLoop {
+  JointVec kv;  // N m s/rad (revolute) or N s/m (prismatic), per joint
+  JointVec ki;  // N m/rad or N/m, per joint
+  bool gravity = true;  // feed forward the nominal robot's g(q) = bias_forces(q, 0)
+};
+
+// (gains, nominal robot and its data (may be null without gravity), limits, measured q, qd;
+//  memory: qd_ref, integral) => memory: integral, tau_cmd, tau
+// Anti-windup by conditional integration: a joint whose command with the updated integral
+// would exceed its torque limit keeps its previous integral (and its command is made from
+// that one), so the integral never grows while the actuator cannot follow.
+void inner_loop(const InnerLoop& c, const RobotModel* nominal, RobotData* data, const Limits& lim,
+                double dt, const JointVec& q_meas, const JointVec& qd_meas, ControlMemory& mem);
+
+}  // namespace vservo

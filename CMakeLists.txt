@@ -27,7 +27,7 @@ add_library(vservo_sim
   sim/kinematics.cpp sim/dynamics.cpp sim/camera.cpp sim/measurement.cpp
   sim/trajectory.cpp sim/controller.cpp sim/integrator.cpp sim/simulation.cpp sim/metrics.cpp
   sim/errors.cpp sim/fault_tolerance.cpp sim/robot/scara.cpp sim/robot/kdl_chain.cpp
-  sim/camera/pinhole.cpp sim/scene/features.cpp sim/estimators/puma_lines_vision.cpp sim/estimators/puma_lines.cpp)
+  sim/camera/pinhole.cpp sim/camera/pinhole_model.cpp sim/camera/orthographic.cpp sim/vision/feature_vision.cpp sim/scene/features.cpp sim/estimators/puma_lines_vision.cpp sim/estimators/puma_lines.cpp)
 add_library(vservo::sim ALIAS vservo_sim)
 target_include_directories(vservo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vservo_sim PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} PRIVATE vservo_warnings)

@@ -108,17 +108,21 @@ Eigen::Vector3d to_camera(const PinholeCamera& cam, const Eigen::Vector3d& p_wor
   return cam.world_T_camera.inverse(Eigen::Isometry) * p_world;
 }
 
-ImagePoint project(const PinholeCamera& cam, const Eigen::Vector3d& p_world) {
-  const Eigen::Vector3d p = to_camera(cam, p_world);
+ImagePoint project_analog(const PinholeIntrinsics& k, double near, const Eigen::Vector3d& p) {
   ImagePoint ip;
   ip.depth = p.z();
-  if (!(p.z() > cam.near)) return ip;  // behind (NaN depth too)
-  ip.px = pixel_from_normalised(cam.k, distort(cam.k, normalised(p)));
-  const bool inside = ip.px.x() >= 0.0 && ip.px.x() < cam.k.width && ip.px.y() >= 0.0 &&
-                      ip.px.y() < cam.k.height;
+  if (!(p.z() > near)) return ip;  // behind (NaN depth too)
+  ip.px = pixel_from_normalised(k, distort(k, normalised(p)));
+  const bool inside =
+      ip.px.x() >= 0.0 && ip.px.x() < k.width && ip.px.y() >= 0.0 && ip.px.y() < k.height;
   ip.visible = inside;
   ip.why = inside ? Visibility::seen : Visibility::outside;
-  if (cam.digitise)
+  return ip;
+}
+
+ImagePoint project(const PinholeCamera& cam, const Eigen::Vector3d& p_world) {
+  ImagePoint ip = project_analog(cam.k, cam.near, to_camera(cam, p_world));
+  if (cam.digitise && ip.why != Visibility::behind)
     ip.px = {quantise(ip.px.x(), cam.rounding), quantise(ip.px.y(), cam.rounding)};
   return ip;
 }

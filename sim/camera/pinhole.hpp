@@ -74,6 +74,9 @@ Eigen::Vector2d normalised_from_pixel(const PinholeIntrinsics& k, const Eigen::V
 // world point (m) => camera-frame point (m)
 Eigen::Vector3d to_camera(const PinholeCamera& cam, const Eigen::Vector3d& p_world);
 
+// (intrinsics, near plane) camera-frame point => analog pixel, depth and whether it is seen
+ImagePoint project_analog(const PinholeIntrinsics& k, double near, const Eigen::Vector3d& p_camera);
+
 // world point => pixel, depth and whether it is seen (visibility on the analog pixel; the
 // pixel is then digitised when cam.digitise)
 ImagePoint project(const PinholeCamera& cam, const Eigen::Vector3d& p_world);

@@ -20,9 +20,13 @@ ImagePoint project(const PinholeCamera& cam, const ScenePoint& world) {
 }
 
 ImageSegment project(const PinholeCamera& cam, const SceneSegment& world) {
+  return image_segment(project(cam, world.a), project(cam, world.b));
+}
+
+ImageSegment image_segment(const ImagePoint& a, const ImagePoint& b) {
   ImageSegment s;
-  s.a = project(cam, world.a);
-  s.b = project(cam, world.b);
+  s.a = a;
+  s.b = b;
   const Eigen::Vector2d d = s.b.px - s.a.px;
   s.centre = 0.5 * (s.a.px + s.b.px);
   s.length = d.norm();

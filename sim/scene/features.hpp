@@ -38,6 +38,8 @@ struct ImageSegment {
   bool visible = false;                              // both ends seen
 };
 ImageSegment project(const PinholeCamera& cam, const SceneSegment& world);
+// (end points' images) => the segment's image (centre, length, angle, visible as above)
+ImageSegment image_segment(const ImagePoint& a, const ImagePoint& b);
 
 // An infinite line's image, u cos(theta) + v sin(theta) = rho in pixels (as ViSP's vpLine),
 // rho >= 0, theta in (-pi, pi]. Undistorted pinhole only: the lens distortion and the

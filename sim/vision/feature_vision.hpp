@@ -75,6 +75,11 @@ class FeatureVision {
 
   // (the true robot at q or null, time t, camera c, noise from rng) => what camera c captures
   // (true camera, true mount, noise, digitisation). `out` is resized to the scene once.
+  // Noise (noise_sigma > 0): one rng.clipped_normal(sigma, max) per pixel coordinate, in
+  // scene order, a point's u then v, a segment's a.u, a.v, b.u, b.v, none for a line (lines
+  // are analog and noise-free); drawn for features not seen too, so visibility never shifts
+  // the stream. Lines: pinhole cameras only (the constructor throws std::invalid_argument),
+  // undistorted (as ImageLine). A robot frame with a null robot: std::invalid_argument.
   void capture(int c, const RobotModel* robot, RobotData* data, const JointVec& q, double t,
                Rng& rng, CameraImage& out) const;
   // The image the controller wants to see: the nominal robot at q_des, the nominal camera and

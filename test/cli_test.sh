@@ -298,6 +298,8 @@ for line in table.splitlines():
     cells = [c.strip() for c in line.split("|")]
     units = [x.strip() for x in cells[2].split(",")]
     for name in cells[1].replace("`", "").split(", "):
+        if name.startswith("CAM_FEAT_"):  # a listed camera's: not the thesis SCARA's
+            continue
         if name.endswith("1..3"):
             for i in range(3):
                 documented[name[:-4] + str(i + 1)] = units[i] if len(units) == 3 else units[0]
@@ -307,6 +309,17 @@ assert dict(listed) == documented, set(dict(listed).items()) ^ set(documented.it
 # t, 17 per-joint triples (q_des ... residual), 2 frame indices, 10 image coordinates,
 # 2 true lengths, 6 end point coordinates
 assert len(header) == 1 + 17 * 3 + 2 + 10 + 2 + 6, len(header)
+PY
+# columns SCENARIO lists that run's own columns: six joints, a camera's image of four points.
+"$sim" columns "$src/scenarios/free_camera.yaml" > "$work/columns_fc.txt" && ok || bad "columns SCENARIO exit code"
+"$sim" run "$src/scenarios/free_camera.yaml" -q --out "$work/fc.csv" && ok || bad "free_camera run"
+python3 - "$work/columns_fc.txt" "$work/fc.csv" <<'PY' && ok || bad "columns SCENARIO lists the run's columns"
+import sys
+listed = [line.split()[:2] for line in open(sys.argv[1])]
+header = open(sys.argv[2]).readline().strip().split(",")
+assert [n for n, _ in listed] == header, (listed[:5], header[:5])
+units = dict(listed)
+assert units["q6"] == "rad" and units["q1"] == "m" and units["cam_p4_v_des"] == "px" and units["cam_p1_seen"] == "1", units
 PY
 
 # Hardening (issue 9). Command-line mistakes: exit 2, one line, the program's own form.

@@ -404,9 +404,25 @@ TEST_CASE("the CSV columns carry the units the schema page gives them", "[readba
     REQUIRE(doc.count(c.name) == 1);
     CHECK(doc.at(c.name) == c.unit);
   }
-  std::set<std::string> documented;
-  for (const auto& [name, unit] : doc) documented.insert(name);
+  std::set<std::string> documented, per_feature;
+  for (const auto& [name, unit] : doc) (name.rfind("CAM_FEAT_", 0) == 0 ? per_feature : documented).insert(name);
   CHECK(written == documented);
+  // A listed camera's columns: CAM_FEAT_* with the camera's and the feature's names, for a
+  // point, a segment and a line.
+  const vservo::Scenario sc = vservo::scenario_from_text(
+      "robot: {type: free_body}\ncontroller: {type: joint_velocity, gain: [1, 1, 1, 1, 1, 1]}\n"
+      "cameras: [{name: cam}]\nscene: [{name: p}, {name: s, type: segment}, {name: l, type: line}]\n",
+      "probe.yaml");
+  std::set<std::string> listed;
+  for (const vservo::Column& c : vservo::csv_columns(sc.model)) {
+    if (c.name.rfind("cam_", 0) != 0) continue;
+    const std::string pattern = "CAM_FEAT_" + c.name.substr(6);  // "cam_p_", "cam_s_", "cam_l_"
+    INFO("column " << c.name);
+    REQUIRE(doc.count(pattern) == 1);
+    CHECK(doc.at(pattern) == c.unit);
+    listed.insert(pattern);
+  }
+  CHECK(listed == per_feature);
   // Spot checks of the parse itself: a joint triple and a single column.
   CHECK(doc.at("qdd3") == "m/s^2");
   CHECK(doc.at("tau1") == "N m");

@@ -13,9 +13,15 @@
 #include <vector>
 
 #include "io/scenario.hpp"
+#include "sim/camera/orthographic.hpp"
+#include "sim/camera/pinhole_model.hpp"
+#include "sim/control/cartesian_velocity.hpp"
+#include "sim/control/inner_loop.hpp"
+#include "sim/control/joint_velocity.hpp"
 #include "sim/estimators/puma_lines_vision.hpp"
 #include "sim/camera.hpp"
 #include "sim/kinematics.hpp"
+#include "sim/vision/feature_vision.hpp"
 #include "vision/render.hpp"
 
 #include "support.hpp"
@@ -314,6 +320,48 @@ const std::string kPumaLines = "robot: {type: urdf, file: " + kConfigs + "puma56
                                "lock: {joint4: 0, joint5: 0, joint6: 0}}\n"
                                "vision: {type: puma_lines}\n"
                                "controller: {kp: [1, 1, 1], kd: [1, 1, 1]}\n";
+// A free-flying camera with a camera list and a scene of each kind of feature, and the PUMA
+// under a velocity law with its inner loop: the bases of the camera-list, scene and law keys.
+const std::string kFreeCam =
+    "robot: {type: free_body}\n"
+    "controller: {type: cartesian_velocity}\n"
+    "cameras: [{name: cam, mount: {frame: body}}, {name: fixed}]\n"
+    "scene: [{name: p}, {name: s, type: segment}, {name: l, type: line}, {name: m, frame: body}]\n";
+// A scaled orthographic camera (it sees no lines).
+const std::string kOrtho = "robot: {type: free_body}\n"
+                           "controller: {type: cartesian_velocity}\n"
+                           "cameras: [{name: cam, type: scaled_orthographic}]\n"
+                           "scene: [{name: p}]\n";
+const std::string kPumaVel = "robot: {type: urdf, file: " + kConfigs + "puma560.urdf}\n"
+                             "controller: {type: joint_velocity, gain: [1, 1, 1, 1, 1, 1],"
+                             " inner: {kv: [1, 1, 1, 1, 1, 1]}}\n";
+const vservo::CameraSpec& camera(const vservo::Scenario& s, std::size_t i = 0) {
+  return s.model.vision->cameras().at(i);
+}
+const vservo::PinholeIntrinsics& pinhole(const vservo::Scenario& s, bool actual = false) {
+  const auto& c = camera(s);
+  return dynamic_cast<const vservo::PinholeModel&>(actual ? *c.actual : *c.nominal).intrinsics();
+}
+const vservo::OrthographicIntrinsics& ortho(const vservo::Scenario& s, bool actual = false) {
+  const auto& c = camera(s);
+  return dynamic_cast<const vservo::ScaledOrthographicModel&>(actual ? *c.actual : *c.nominal).intrinsics();
+}
+const vservo::SceneFeature& feature(const vservo::Scenario& s, std::size_t i) {
+  return s.model.vision->scene().at(i);
+}
+const vservo::CartesianVelocityParams& cartesian(const vservo::Scenario& s) {
+  return dynamic_cast<const vservo::CartesianVelocityLaw&>(*s.model.law).params();
+}
+const vservo::JointVelocityParams& joint_law(const vservo::Scenario& s) {
+  return dynamic_cast<const vservo::JointVelocityLaw&>(*s.model.law).params();
+}
+// The rotation vector of a pose's rotation.
+vservo::Vec3 rotation_vector(const vservo::Pose& p) {
+  const Eigen::AngleAxisd a(p.linear());
+  return a.angle() * a.axis();
+}
+bool near_vec(const vservo::Vec3& a, const vservo::Vec3& b) { return (a - b).norm() < 1e-12; }
+
 const vservo::PumaLinesConfig& lines(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::PumaLinesVision&>(*s.model.joint_vision).config();
 }
@@ -452,6 +500,100 @@ std::vector<KeyCheck> key_checks() {
        [](const Scenario& s) { return s.model.arm->friction_forces(vservo::joints(1.0, -1.0))[1] == -0.4; }, 0, kDh},
       {"robot.joints[i].name", {"robot.joints.0.name=upper_arm"},
        [](const Scenario& s) { return s.model.arm->frame_index("upper_arm") >= 0; }, 0, kDh},
+      // the camera list and the scene
+      {"cameras[i].name", {"cameras.0.name=hand"}, [](const Scenario& s) { return camera(s).name == "hand"; }, 0, kFreeCam},
+      {"cameras[i].type", {}, [](const Scenario& s) { return camera(s).nominal->type() == "scaled_orthographic"; }, 0, kOrtho},
+      {"cameras[i].size", {"cameras.0.size=[800, 600]"},
+       [](const Scenario& s) { return pinhole(s).width == 800 && pinhole(s).height == 600 && pinhole(s).cx == 400; }, 0, kFreeCam},
+      {"cameras[i].size", {"cameras.0.size=[100, 50]"},
+       [](const Scenario& s) { return ortho(s).width == 100 && ortho(s).height == 50 && ortho(s).v0 == 25; }, 0, kOrtho},
+      {"cameras[i].focal_length", {"cameras.0.focal_length=[810, 820]"},
+       [](const Scenario& s) { return pinhole(s).fx == 810 && pinhole(s).fy == 820; }, 0, kFreeCam},
+      {"cameras[i].center", {"cameras.0.center=[300, 200]"},
+       [](const Scenario& s) { return pinhole(s).cx == 300 && pinhole(s).cy == 200; }, 0, kFreeCam},
+      {"cameras[i].center", {"cameras.0.center=[7, 8]"}, [](const Scenario& s) { return ortho(s).u0 == 7 && ortho(s).v0 == 8; }, 0, kOrtho},
+      {"cameras[i].skew", {"cameras.0.skew=0.5"}, [](const Scenario& s) { return pinhole(s).skew == 0.5; }, 0, kFreeCam},
+      {"cameras[i].distortion", {"cameras.0.distortion=[0.1, 0.2, 0.3, 0.4, 0.5]"},
+       [](const Scenario& s) {
+         const auto& k = pinhole(s);
+         return k.k1 == 0.1 && k.k2 == 0.2 && k.p1 == 0.3 && k.p2 == 0.4 && k.k3 == 0.5;
+       }, 0, kFreeCam},
+      {"cameras[i].near", {"cameras.0.near=0.05"},
+       [](const Scenario& s) { return dynamic_cast<const vservo::PinholeModel&>(*camera(s).nominal).near() == 0.05; }, 0, kFreeCam},
+      {"cameras[i].pixel_size", {"cameras.0.pixel_size=0.002"}, [](const Scenario& s) { return ortho(s).pixel_size == 0.002; }, 0, kOrtho},
+      {"cameras[i].mount.frame", {}, [](const Scenario& s) { return camera(s).mount_nominal.frame == 0 && camera(s, 1).mount_nominal.frame == -1; }, 0, kFreeCam},
+      {"cameras[i].mount.pose.translation", {"cameras.0.mount.pose.translation=[0.1, 0.2, 0.3]"},
+       [](const Scenario& s) { return camera(s).mount_nominal.frame_T_camera.translation() == vservo::Vec3(0.1, 0.2, 0.3); }, 0, kFreeCam},
+      {"cameras[i].mount.pose.rotation", {"cameras.0.mount.pose.rotation=[0.1, -0.2, 0.3]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(camera(s).mount_nominal.frame_T_camera), {0.1, -0.2, 0.3}); }, 0, kFreeCam},
+      {"cameras[i].frame_rate", {"cameras.0.frame_rate=30"}, [](const Scenario& s) { return camera(s).timing.frame_rate == 30; }, 0, kFreeCam},
+      {"cameras[i].latency", {"cameras.0.latency=2"}, [](const Scenario& s) { return camera(s).timing.latency == 2; }, 0, kFreeCam},
+      {"cameras[i].digitise", {"cameras.0.digitise=true"}, [](const Scenario& s) { return camera(s).digitise; }, 0, kFreeCam},
+      {"cameras[i].rounding", {"cameras.0.rounding=floor"}, [](const Scenario& s) { return camera(s).rounding == vservo::Rounding::floor; }, 0, kFreeCam},
+      {"cameras[i].noise.sigma", {"cameras.0.noise.sigma=0.5"},
+       [](const Scenario& s) { return camera(s).noise_sigma == 0.5 && camera(s).noise_max == 1.5; }, 0, kFreeCam},
+      {"cameras[i].noise.max", {"cameras.0.noise.max=0.7"}, [](const Scenario& s) { return camera(s).noise_max == 0.7; }, 0, kFreeCam},
+      {"cameras[i].error.fx", {"cameras.0.error.fx=3"},
+       [](const Scenario& s) { return pinhole(s, true).fx == 803 && pinhole(s).fx == 800; }, 0, kFreeCam},
+      {"cameras[i].error.fy", {"cameras.0.error.fy=-3"}, [](const Scenario& s) { return pinhole(s, true).fy == 797; }, 0, kFreeCam},
+      {"cameras[i].error.cx", {"cameras.0.error.cx=2"}, [](const Scenario& s) { return pinhole(s, true).cx == 322; }, 0, kFreeCam},
+      {"cameras[i].error.cy", {"cameras.0.error.cy=-2"}, [](const Scenario& s) { return pinhole(s, true).cy == 238; }, 0, kFreeCam},
+      {"cameras[i].error.skew", {"cameras.0.error.skew=0.25"}, [](const Scenario& s) { return pinhole(s, true).skew == 0.25; }, 0, kFreeCam},
+      {"cameras[i].error.k1", {"cameras.0.error.k1=0.01"}, [](const Scenario& s) { return pinhole(s, true).k1 == 0.01; }, 0, kFreeCam},
+      {"cameras[i].error.k2", {"cameras.0.error.k2=0.02"}, [](const Scenario& s) { return pinhole(s, true).k2 == 0.02; }, 0, kFreeCam},
+      {"cameras[i].error.k3", {"cameras.0.error.k3=0.03"}, [](const Scenario& s) { return pinhole(s, true).k3 == 0.03; }, 0, kFreeCam},
+      {"cameras[i].error.p1", {"cameras.0.error.p1=0.004"}, [](const Scenario& s) { return pinhole(s, true).p1 == 0.004; }, 0, kFreeCam},
+      {"cameras[i].error.p2", {"cameras.0.error.p2=0.005"}, [](const Scenario& s) { return pinhole(s, true).p2 == 0.005; }, 0, kFreeCam},
+      {"cameras[i].error.pixel_size", {"cameras.0.error.pixel_size=0.0001"},
+       [](const Scenario& s) { return ortho(s, true).pixel_size == 0.0011 && ortho(s).pixel_size == 0.001; }, 0, kOrtho},
+      {"cameras[i].error.u0", {"cameras.0.error.u0=1.5"}, [](const Scenario& s) { return ortho(s, true).u0 == 1025.5; }, 0, kOrtho},
+      {"cameras[i].error.v0", {"cameras.0.error.v0=-1.5"}, [](const Scenario& s) { return ortho(s, true).v0 == 1022.5; }, 0, kOrtho},
+      {"cameras[i].error.mount.translation", {"cameras.0.error.mount.translation=[0.01, 0, 0]", "cameras.0.mount.pose.rotation=[0, 0, 1.5707963267948966]"},
+       [](const Scenario& s) {
+         // along the nominal camera's x axis, which the mount turned onto the body's y axis
+         return near_vec(camera(s).mount_actual.frame_T_camera.translation(), {0, 0.01, 0});
+       }, 0, kFreeCam},
+      {"cameras[i].error.mount.rotation", {"cameras.0.error.mount.rotation=[0, 0, 0.01]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(camera(s).mount_actual.frame_T_camera), {0, 0, 0.01}); }, 0, kFreeCam},
+      {"scene[i].name", {"scene.0.name=corner"}, [](const Scenario& s) { return feature(s, 0).name == "corner"; }, 0, kFreeCam},
+      {"scene[i].type", {}, [](const Scenario& s) { return feature(s, 1).shape.index() == 1 && feature(s, 2).shape.index() == 2; }, 0, kFreeCam},
+      {"scene[i].frame", {}, [](const Scenario& s) { return feature(s, 3).frame == 0 && feature(s, 0).frame == -1; }, 0, kFreeCam},
+      {"scene[i].point", {"scene.0.point=[1, 2, 3]", "scene.2.point=[4, 5, 6]"},
+       [](const Scenario& s) {
+         return std::get<vservo::ScenePoint>(feature(s, 0).shape).p == vservo::Vec3(1, 2, 3) &&
+                std::get<vservo::SceneLine>(feature(s, 2).shape).point == vservo::Vec3(4, 5, 6);
+       }, 0, kFreeCam},
+      {"scene[i].a", {"scene.1.a=[0.1, 0.2, 0.3]"},
+       [](const Scenario& s) { return std::get<vservo::SceneSegment>(feature(s, 1).shape).a == vservo::Vec3(0.1, 0.2, 0.3); }, 0, kFreeCam},
+      {"scene[i].b", {"scene.1.b=[0.4, 0.5, 0.6]"},
+       [](const Scenario& s) { return std::get<vservo::SceneSegment>(feature(s, 1).shape).b == vservo::Vec3(0.4, 0.5, 0.6); }, 0, kFreeCam},
+      {"scene[i].direction", {"scene.2.direction=[0, 1, 1]"},
+       [](const Scenario& s) { return std::get<vservo::SceneLine>(feature(s, 2).shape).direction == vservo::Vec3(0, 1, 1); }, 0, kFreeCam},
+      {"scene[i].pose.translation", {"scene.0.pose.translation=[1, 0, 2]"},
+       [](const Scenario& s) { return feature(s, 0).target.pose0.translation() == vservo::Vec3(1, 0, 2); }, 0, kFreeCam},
+      {"scene[i].pose.rotation", {"scene.0.pose.rotation=[0.3, 0, 0]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(feature(s, 0).target.pose0), {0.3, 0, 0}); }, 0, kFreeCam},
+      {"scene[i].velocity", {"scene.0.velocity=[0.1, 0, 0]"},
+       [](const Scenario& s) { return feature(s, 0).target.velocity == vservo::Vec3(0.1, 0, 0); }, 0, kFreeCam},
+      {"scene[i].angular_velocity", {"scene.0.angular_velocity=[0, 0, 0.2]"},
+       [](const Scenario& s) { return feature(s, 0).target.angular_velocity == vservo::Vec3(0, 0, 0.2); }, 0, kFreeCam},
+      // the control laws
+      {"controller.type", {},
+       [](const Scenario& s) { return s.model.law && s.model.law->type() == "cartesian_velocity" && !s.model.inner; }, 0, kFreeCam},
+      {"controller.gain", {"controller.gain=[1, 2, 3, 4, 5, 6]"},
+       [](const Scenario& s) { return joint_law(s).lambda == vservo::joints(1, 2, 3, 4, 5, 6); }, 0, kPumaVel},
+      {"controller.feedforward", {"controller.feedforward=false"},
+       [](const Scenario& s) { return !joint_law(s).feed_forward; }, 0, kPumaVel},
+      {"controller.frame", {"controller.frame=body"}, [](const Scenario& s) { return cartesian(s).frame == 0; }, 0, kFreeCam},
+      {"controller.task", {"controller.task=position"},
+       [](const Scenario& s) { return cartesian(s).task == vservo::CartesianTask::position; }, 0, kFreeCam},
+      {"controller.damping", {"controller.damping=0.01"}, [](const Scenario& s) { return cartesian(s).damping == 0.01; }, 0, kFreeCam},
+      {"controller.inner.kv", {"controller.inner.kv=[1, 2, 3, 4, 5, 6]"},
+       [](const Scenario& s) { return s.model.inner->kv == vservo::joints(1, 2, 3, 4, 5, 6); }, 0, kPumaVel},
+      {"controller.inner.ki", {"controller.inner.ki=[6, 5, 4, 3, 2, 1]"},
+       [](const Scenario& s) { return s.model.inner->ki == vservo::joints(6, 5, 4, 3, 2, 1); }, 0, kPumaVel},
+      {"controller.inner.gravity", {"controller.inner.gravity=false"},
+       [](const Scenario& s) { return !s.model.inner->gravity; }, 0, kPumaVel},
       // cameras
       {"cameras.overhead.pixel_size", {"cameras.overhead.pixel_size=0.0013"},
        [](const Scenario& s) { return s.model.cameras.overhead.pixel_size == 0.0013; }},
@@ -667,7 +809,7 @@ TEST_CASE("every documented key reaches its Model field", "[scenario]") {
     INFO(c.key << " on " << c.base);
     CHECK(c.ok(vservo::scenario_from_text(c.base, "probe.yaml", c.sets)));
   }
-  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines}) {
+  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel}) {
     std::set<std::string> resolved;
     leaf_keys(vservo::scenario_from_text(base, "probe.yaml").resolved, "", resolved);
     for (std::string k : resolved) {

@@ -6,6 +6,10 @@
 //     windowed rendering and extraction; minus BM_Traj3RunNoLog, / 8000 = cost per frame)
 //   BM_StepPumaKdl: ns per step of the PUMA 560 through KDL (puma560_joints.yaml)
 //   BM_StepPumaLines: ns per step of thesis 6.3 (puma_lines.yaml: KDL + the line-mark vision)
+//   BM_StepPumaCartesian: ns per step of puma560_cartesian.yaml (KDL, the Cartesian law and the
+//     inner loop, two listed cameras seeing five points at 30 Hz)
+//   BM_StepFreeCamera: ns per step of free_camera.yaml (the kinematic free body, the Cartesian
+//     law, one camera seeing four points at 30 Hz)
 //   BM_PumaKdlForwardDynamics: one KDL forward dynamics of the PUMA 560
 // Run from the repository root: build/vservo-bench [--benchmark_filter=...]
 
@@ -99,6 +103,10 @@ void BM_StepPumaKdl(benchmark::State& st) { step_of(st, "scenarios/puma560_joint
 BENCHMARK(BM_StepPumaKdl);
 void BM_StepPumaLines(benchmark::State& st) { step_of(st, "scenarios/puma_lines.yaml"); }
 BENCHMARK(BM_StepPumaLines);
+void BM_StepPumaCartesian(benchmark::State& st) { step_of(st, "scenarios/puma560_cartesian.yaml"); }
+BENCHMARK(BM_StepPumaCartesian);
+void BM_StepFreeCamera(benchmark::State& st) { step_of(st, "scenarios/free_camera.yaml"); }
+BENCHMARK(BM_StepFreeCamera);
 
 // The KDL serial-chain backend alone: one forward_dynamics of the PUMA 560 at a random state.
 void BM_PumaKdlForwardDynamics(benchmark::State& st) {

@@ -184,6 +184,8 @@ TEST_CASE("laws, robots and camera lists that do not fit together are one-line e
              Catch::Contains("cameras") && Catch::Contains("line"));
   CHECK_THAT(error_of(free + "cameras: [{name: a, error: {fx: 1, pixel_size: 2}}]\nscene: [{name: p}]\n"),
              Catch::Contains("cameras[0].error.pixel_size") && Catch::Contains("unknown key"));
+  CHECK_THAT(error_of(free + "cameras: [{name: a_b}, {name: a}]\nscene: [{name: c}, {name: b_c}]\n"),
+             Catch::Contains("fixture.yaml:4") && Catch::Contains("scene[1].name") && Catch::Contains("same CSV column"));
   CHECK_THAT(error_of("cameras: [{name: a}]\nscene: [{name: p}]\n"),
              Catch::Contains("cameras") && Catch::Contains("general robot"));
 }

@@ -163,6 +163,18 @@ void read_camera_list(Reader& top, Model& m) {
   if (cameras.empty()) cfg::fail(*cams, "cameras", "expected at least one camera");
   if (features.empty())
     cfg::fail(scene ? *scene : *cams, "scene", "missing: the features the cameras see (a list)");
+  // The CSV packs camera and feature indices into a column's key (io/csv_writer.cpp).
+  constexpr std::size_t kMaxCameras = 64, kMaxFeatures = 4096;
+  if (cameras.size() > kMaxCameras) cfg::fail(*cams, "cameras", "more than 64 cameras");
+  if (features.size() > kMaxFeatures) cfg::fail(*scene, "scene", "more than 4096 features");
+  // Column names CAMERA_FEATURE_*: two pairs must not spell the same one (a_b + c, a + b_c).
+  std::set<std::string> stems;
+  for (std::size_t c = 0; c < cameras.size(); ++c)
+    for (std::size_t f = 0; f < features.size(); ++f)
+      if (!stems.insert(cameras[c].name + "_" + features[f].name).second)
+        cfg::fail(scene->seq[f], "scene[" + std::to_string(f) + "].name",
+                  "camera " + cfg::quote(cameras[c].name) + " and feature " +
+                      cfg::quote(features[f].name) + " make the same CSV column names as another pair");
   try {
     m.vision = std::make_shared<FeatureVision>(std::move(cameras), std::move(features));
   } catch (const std::exception& e) {

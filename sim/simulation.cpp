@@ -81,10 +81,6 @@ ImagePoints delivered_image(const Model& m, State& s) {
   return img;
 }
 
-}  // namespace
-
-namespace {
-
 // Each listed camera: a frame captured of the true robot and scene when one is due, the frame
 // `latency` frames old delivered; the desired image from the nominal robot at q_des.
 void measure_listed_cameras(const Model& m, State& s) {

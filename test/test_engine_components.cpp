@@ -4,7 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "io/csv_writer.hpp"
@@ -115,6 +118,68 @@ TEST_CASE("a listed camera delivers, at its rate, the frame taken latency frames
   // The body moved: the delivered point crossed pixels, and was seen throughout.
   CHECK(rows.front().images[0][0].value != rows.back().images[0][0].value);
   for (const State& s : rows) CHECK(s.images[0][0].visible);
+}
+
+TEST_CASE("a listed camera's CSV columns hold its delivered and desired images row by row",
+          "[engine][feature-vision][output]") {
+  // A point, a segment and a line seen by a camera with two frames of latency on a moving
+  // body, so that the delivered image lags the desired one: each CAM_FEAT column read back
+  // from the CSV is the state's entry it names (the layout of docs/scenario-schema.md).
+  const vservo::Model m = free_body(
+      "[0.05, -0.04, -0.9, 0.05, -0.05, 0.3]",
+      "cameras: [{name: cam, mount: {frame: body}, frame_rate: 100, latency: 2}]\n"
+      "scene: [{name: p, point: [0.05, 0.02, 0]}, {name: s, type: segment, a: [-0.1, 0, 0], b: [0.1, 0.05, 0]},"
+      " {name: l, type: line, point: [0, 0.1, 0], direction: [1, 0.2, 0]}]\n",
+      "[0, 0, -0.75, 0, 0, 0]");
+  vservo::test::TempDir dir;
+  const std::string path = (dir.path / "run.csv").string();
+  std::vector<State> rows;
+  {
+    vservo::CsvWriter w(path, m);
+    vservo::run(m, 1, [&](const State& s) {
+      w.row(s);
+      rows.push_back(s);
+    });
+    w.commit();
+  }
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
+  // column name => (feature, entry): entry 0-3 of value, 4 visibility; desired or delivered
+  struct Want {
+    std::string name;
+    std::size_t f;
+    int k;
+    bool des;
+  };
+  const std::vector<Want> wants = {
+      {"cam_p_u", 0, 0, false}, {"cam_p_v_des", 0, 1, true},     {"cam_p_seen", 0, 4, false},
+      {"cam_s_u_des", 1, 0, true}, {"cam_s_length", 1, 2, false}, {"cam_s_angle_des", 1, 3, true},
+      {"cam_l_rho", 2, 0, false}, {"cam_l_theta_des", 2, 1, true}, {"cam_l_seen", 2, 4, false}};
+  std::vector<std::size_t> col;
+  for (const Want& w : wants) {
+    const auto it = std::find(header.begin(), header.end(), w.name);
+    REQUIRE(it != header.end());
+    col.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  std::size_t r = 0, differ = 0;
+  for (; std::getline(in, line); ++r) {
+    std::vector<double> cells;
+    for (std::stringstream ss(line); std::getline(ss, line, ',');) cells.push_back(std::stod(line));
+    REQUIRE(r < rows.size());
+    for (std::size_t j = 0; j < wants.size(); ++j) {
+      const Want& w = wants[j];
+      const vservo::FeatureImage& im = (w.des ? rows[r].images_des : rows[r].images)[0][w.f];
+      const double want = w.k == 4 ? (im.visible ? 1.0 : 0.0) : im.value[static_cast<std::size_t>(w.k)];
+      INFO("row " << r << " column " << w.name);
+      CHECK(cells[col[j]] == want);  // shortest round-trip text: exact
+    }
+    differ += rows[r].images[0][0].value != rows[r].images_des[0][0].value ? 1 : 0;
+  }
+  CHECK(r == rows.size());
+  CHECK(differ > rows.size() / 2);  // the delivered and desired images are told apart
 }
 
 TEST_CASE("the inner loop's integral settles where it balances the gravity the nominal model misses",

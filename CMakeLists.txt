@@ -4,6 +4,12 @@ project(vservo-sim VERSION 0.1.0 LANGUAGES CXX
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# The libraries also go into the Python module (a shared object): position-independent code,
+# without semantic interposition so that calls inside a library still inline as before.
+if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -65,6 +71,9 @@ if(BUILD_TESTING)
   add_subdirectory(test)
   add_subdirectory(test/fuzz)
 endif()
+
+# The Python package (python/): needs pybind11-dev, which scripts/setup.sh --all installs.
+add_subdirectory(python)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

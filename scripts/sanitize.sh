@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all"
 flags+=" -fno-omit-frame-pointer -O1 -g"
 cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=g++ -DCMAKE_BUILD_TYPE=Debug \
-      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON >/dev/null
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
+      -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON >/dev/null  # a sanitized module needs a sanitized Python
 start=$SECONDS
 cmake --build build-asan -j"$(nproc)" >&2
 built=$SECONDS

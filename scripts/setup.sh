@@ -14,7 +14,8 @@ cd "$(dirname "$0")/.."
 run_packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
               libopencv-core-dev libopencv-imgproc-dev liborocos-kdl-dev
               liburdfdom-dev)
-all_packages=(catch2 libbenchmark-dev python3-matplotlib parallel ffmpeg clang libclang-rt-14-dev)
+all_packages=(catch2 libbenchmark-dev python3-matplotlib parallel ffmpeg clang libclang-rt-14-dev
+              pybind11-dev python3-dev python3-pandas python3-pytest)
 
 all=0 build=1
 while (($#)); do

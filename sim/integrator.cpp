@@ -10,9 +10,7 @@ JointVec Plant::accelerations(const JointVec& q, const JointVec& qd, const Joint
 }
 
 void integrate(const Plant& p, Integrator method, const Limits& lim, double dt, State& s) {
-  const auto clamp = [&lim](JointVec& v) {
-    if (lim.velocity_enabled) v = v.cwiseMax(-lim.velocity).cwiseMin(lim.velocity);
-  };
+  const auto clamp = [&lim](JointVec& v) { clamp_velocity(lim, v); };
   const int n = s.dof();
   switch (method) {
     case Integrator::semi_implicit_euler:

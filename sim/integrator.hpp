@@ -8,6 +8,11 @@
 
 namespace vservo {
 
+// qd => qd within the velocity limits, when they are on
+inline void clamp_velocity(const Limits& lim, JointVec& qd) {
+  if (lim.velocity_enabled) qd = qd.cwiseMax(-lim.velocity).cwiseMin(lim.velocity);
+}
+
 // (q, qd, qdd, tau + tau_dist) => q, qd after dt.
 //   semi-implicit Euler (thesis): qd += qdd dt, then q += qd dt
 //   explicit Euler:               q += qd dt,  qd += qdd dt

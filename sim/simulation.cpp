@@ -46,8 +46,8 @@ ImagePoints delivered_image(const Model& m, State& s) {
   const OverheadCamera& c1 = m.cameras.overhead;
   const SideCamera& c2 = m.cameras.side;
   const double slack = 1e-6 * m.sim.dt;  // k dt and n / rate may differ in the last bit
-  const bool due1 = s.t + slack >= s.overhead_frames.next_time;
-  const bool due2 = s.t + slack >= s.side_frames.next_time;
+  const bool due1 = s.overhead_frames.due(s.t, slack);
+  const bool due2 = s.side_frames.due(s.t, slack);
   if (due1 || due2) {
     ImagePoints noise;
     const bool noisy = m.errors.image_noise.enabled;
@@ -70,8 +70,7 @@ ImagePoints delivered_image(const Model& m, State& s) {
     }
     const auto advance = [&](FrameQueue& q, double rate) {
       q.push(shot);
-      // Frame n is due at n / rate; 0: every step.
-      q.next_time = rate > 0.0 ? static_cast<double>(q.captured) / rate : s.t;
+      q.schedule(rate, s.t);
     };
     if (due1) advance(s.overhead_frames, c1.timing.frame_rate);
     if (due2) advance(s.side_frames, c2.timing.frame_rate);
@@ -90,10 +89,10 @@ void measure_listed_cameras(const Model& m, State& s) {
     const CameraTiming& timing = v.cameras()[c].timing;
     FrameRing<CameraImage>& ring = s.camera_frames[c];
     const int ci = static_cast<int>(c);
-    if (s.t + slack >= ring.next_time) {
+    if (ring.due(s.t, slack)) {
       v.capture(ci, s.arm.get(), s.arm_data.get(), s.q, s.t, s.rng_camera, ring.slot());
       ring.push_slot();
-      ring.next_time = timing.frame_rate > 0.0 ? static_cast<double>(ring.captured) / timing.frame_rate : s.t;
+      ring.schedule(timing.frame_rate, s.t);
     }
     s.images[c] = ring.delivered(timing.latency, s.camera_frame[c]);
     v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
@@ -164,7 +163,7 @@ void stage_integrate(const Model& m, State& s) {
   if (s.arm && s.arm->kinematic()) {
     // The commanded velocity held over the step, integrated exactly by the robot.
     s.qd = s.qd_ref;
-    if (m.limits.velocity_enabled) s.qd = s.qd.cwiseMax(-m.limits.velocity).cwiseMin(m.limits.velocity);
+    clamp_velocity(m.limits, s.qd);
     s.q = s.arm->integrate(s.q, s.qd, m.sim.dt);
     ++s.step;
     s.t = static_cast<double>(s.step) * m.sim.dt;

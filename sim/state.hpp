@@ -26,6 +26,12 @@ struct FrameRing {
     return frames[static_cast<std::size_t>(index) & (kRing - 1)];
   }
   void push(const Frame& p) { frames[static_cast<std::size_t>(captured++) & (kRing - 1)] = p; }
+  // Whether a frame is due at t (slack: k dt and n / rate may differ in the last bit).
+  bool due(double t, double slack) const { return t + slack >= next_time; }
+  // After a capture at t: frame n is due at n / rate; rate 0: every step.
+  void schedule(double rate, double t) {
+    next_time = rate > 0.0 ? static_cast<double>(captured) / rate : t;
+  }
   // The slot the next frame is captured into (filled in place, then push_slot()).
   Frame& slot() { return frames[static_cast<std::size_t>(captured) & (kRing - 1)]; }
   void push_slot() { ++captured; }

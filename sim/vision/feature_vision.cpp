@@ -73,9 +73,15 @@ struct View {
 void image(const View& view, const std::vector<SceneFeature>& scene, const RobotModel* robot,
            RobotData* data, const JointVec& q, double t, CameraImage& out) {
   if (out.size() != scene.size()) out.resize(scene.size());
+  int posed = -1;  // the robot frame whose pose `frame_pose` holds: marks on one frame share it
+  Pose frame_pose = Pose::Identity();
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const SceneFeature& f = scene[i];
-    const Pose world_T_f = f.frame >= 0 ? frame_in_world(robot, data, q, f.frame) : f.target.at(t);
+    if (f.frame >= 0 && f.frame != posed) {
+      frame_pose = frame_in_world(robot, data, q, f.frame);
+      posed = f.frame;
+    }
+    const Pose world_T_f = f.frame >= 0 ? frame_pose : f.target.at(t);
     out[i] = std::visit([&](const auto& shape) { return view.image(in_world(world_T_f, shape)); },
                         f.shape);
   }

@@ -34,7 +34,7 @@ add_library(vservo_sim
   sim/trajectory.cpp sim/controller.cpp sim/integrator.cpp sim/simulation.cpp sim/metrics.cpp
   sim/errors.cpp sim/fault_tolerance.cpp sim/robot/scara.cpp sim/robot/kdl_chain.cpp
   sim/camera/pinhole.cpp sim/camera/pinhole_model.cpp sim/camera/orthographic.cpp
-  sim/scene/features.cpp sim/vision/feature_vision.cpp
+  sim/scene/features.cpp sim/vision/feature_vision.cpp sim/vs/features.cpp
   sim/estimators/puma_lines_vision.cpp sim/estimators/puma_lines.cpp
   sim/robot/free_body.cpp
   sim/control/inner_loop.cpp sim/control/joint_velocity.cpp sim/control/cartesian_velocity.cpp)

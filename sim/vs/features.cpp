@@ -1,0 +1,1 @@
+#include "sim/vs/features.hpp"

@@ -102,12 +102,27 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
               m.sim.dt, integrator_name(m.sim.integrator),
               static_cast<double>(r.steps) * m.sim.dt, wall,
               wall > 0 ? static_cast<double>(r.steps) / wall : 0.0);
+  const bool servo = m.servo.camera >= 0;
+  if (servo) {
+    const vservo::ServoMetrics& sm = r.metrics.servo;
+    std::printf("  visual servo: %s\n", vservo::servo_outcome(r).c_str());
+    std::printf("  %-26s %12.6g  (initial %.6g)\n", "|e| final", sm.e_norm_final, sm.e_norm_initial);
+    std::printf("  %-26s %12.6g px (all points)\n", "image path", sm.image_path);
+    std::printf("  %-26s %12.6g m (relative to the target)\n", "camera path", sm.camera_path);
+    std::printf("  %-26s %12.6g px%s\n", "least margin to border", sm.min_margin,
+                sm.min_margin < 0 ? " (a point left the image)" : "");
+    std::printf("  %-26s %12.6g m, %.6g rad (true camera against the goal)\n", "final pose error",
+                sm.position_error, sm.rotation_error);
+  }
   std::printf("  %-26s", "");
   for (int i = 1; i <= m.dof(); ++i) std::printf("      joint %d", i);
   std::printf("\n");
   using Shown = vservo::MetricColumn::Shown;
   for (const vservo::MetricColumn& c : vservo::metric_columns()) {
     if (c.shown == Shown::never || (c.shown == Shown::torque_limited && !m.limits.torque_enabled))
+      continue;
+    // a visual-servo run has no joint reference: only the actuators' rows mean something
+    if (servo && c.quantity != vservo::MetricColumn::Quantity::torque && std::string_view(c.name) != "saturated_time")
       continue;
     char label[64];
     std::snprintf(label, sizeof label, c.label, m.metrics.transient);

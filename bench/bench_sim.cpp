@@ -13,6 +13,8 @@
 //     inner loop, two listed cameras seeing five points at 30 Hz)
 //   BM_StepFreeCamera: ns per step of free_camera.yaml (the kinematic free body, the Cartesian
 //     law, one camera seeing four points at 30 Hz)
+//   BM_IbvsIteration: ns per control iteration of the kinematic 4-point IBVS (a whole step:
+//     capture, features, L, pseudo-inverse, twist, exact integration)
 //   BM_PumaKdlForwardDynamics: one KDL forward dynamics of the PUMA 560
 // Run from the repository root: build/vservo-bench [--benchmark_filter=...]
 
@@ -107,9 +109,9 @@ BENCHMARK(BM_Traj3Rendered)->Unit(benchmark::kMillisecond)->Iterations(2);
 // A general arm's step through the engine (evaluate + integrate), as BM_Step for the SCARA:
 // the PUMA 560 of puma560_joints.yaml through KDL (joint sensors, PD), and thesis 6.3's
 // puma_lines.yaml (KDL dynamics, the line marks imaged and the joints recovered every step).
-void step_of(benchmark::State& st, const char* scenario) {
+void step_of(benchmark::State& st, const char* scenario, long restart = 0) {
   const vservo::Model m = vservo::load_scenario(scenario).model;
-  const long n = vservo::step_count(m);
+  const long n = restart > 0 ? restart : vservo::step_count(m);
   vservo::State s = vservo::initial_state(m);
   for (auto _ : st) {
     vservo::evaluate(m, s);
@@ -126,6 +128,12 @@ void BM_StepPumaCartesian(benchmark::State& st) { step_of(st, "scenarios/puma560
 BENCHMARK(BM_StepPumaCartesian);
 void BM_StepFreeCamera(benchmark::State& st) { step_of(st, "scenarios/free_camera.yaml"); }
 BENCHMARK(BM_StepFreeCamera);
+// One control iteration of the kinematic 4-point IBVS (scenarios/vs/ibvs_4points.yaml): the
+// camera's capture of the four points, the features, L, its pseudo-inverse, the twist, the
+// exact integration, the metrics: a whole engine step, restarted every 100 iterations so the
+// error stays far from zero.
+void BM_IbvsIteration(benchmark::State& st) { step_of(st, "scenarios/vs/ibvs_4points.yaml", 100); }
+BENCHMARK(BM_IbvsIteration);
 
 // The KDL serial-chain backend alone: one forward_dynamics of the PUMA 560 at a random state.
 void BM_PumaKdlForwardDynamics(benchmark::State& st) {

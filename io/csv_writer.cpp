@@ -7,6 +7,8 @@
 #include <cstring>
 #include <string_view>
 
+#include "sim/control/visual_servo.hpp"
+
 namespace vservo {
 
 namespace {
@@ -36,7 +38,7 @@ struct ColumnSpec {
 
 constexpr const char *kState = "state", *kReference = "reference", *kTorques = "torques",
                       *kErrors = "errors", *kImage = "image", *kSensors = "sensors",
-                      *kRobot = "robot", *kCartesian = "cartesian";
+                      *kRobot = "robot", *kCartesian = "cartesian", *kServo = "servo";
 
 const ColumnSpec kColumns[] = {
     VS_COLUMN(kState, "t", "s", "time", s.t),
@@ -120,7 +122,9 @@ double image_value(const State& s, int key) {
   return im.value[static_cast<std::size_t>(k & 3)];
 }
 
-void add_image_columns(const FeatureVision& v, std::vector<Column>& cols) {
+// desired: with the `_des` columns of the image the nominal robot at the reference gives (a
+// visual-servo run has no joint reference: its goal is the law's s*, the sd_* columns).
+void add_image_columns(const FeatureVision& v, bool desired, std::vector<Column>& cols) {
   struct Entry {
     const char* suffix;
     const char* unit;
@@ -141,12 +145,58 @@ void add_image_columns(const FeatureVision& v, std::vector<Column>& cols) {
       const int n = shape == 1 ? 4 : 2;
       for (int k = 0; k < n; ++k) {
         cols.push_back({stem + e[k].suffix, e[k].unit, e[k].what, image_value, image_key(c, f, k), kImage, {}});
-        cols.push_back({stem + e[k].suffix + "_des", e[k].unit, e[k].what, image_value,
-                        image_key(c, f, k | kDesired), kImage, {}});
+        if (desired)
+          cols.push_back({stem + e[k].suffix + "_des", e[k].unit, e[k].what, image_value,
+                          image_key(c, f, k | kDesired), kImage, {}});
       }
       cols.push_back({stem + "seen", "1", "1 if the camera sees the feature, else 0", image_value,
                       image_key(c, f, kSeen), kImage, {}});
     }
+}
+
+// A visual-servo law's columns: task row k of s (kind 0), s* (1) or e (2), packed into
+// Column::joint; the twist and the camera's pose by index.
+double task_value(const State& s, int key) {
+  const int k = key & 0xff;
+  switch (key >> 8) {
+    case 0: return k < s.servo.s.size() ? s.servo.s[k] : 0.0;
+    case 1: return k < s.servo.s_des.size() ? s.servo.s_des[k] : 0.0;
+    default: return k < s.servo.e.size() ? s.servo.e[k] : 0.0;
+  }
+}
+double camera_value(const State& s, int k) {
+  if (k < 3) return s.servo_camera.translation()[k];
+  return vs::theta_u(s.servo_camera.linear())[k - 3];
+}
+
+void add_servo_columns(const VisualServoLaw& law, std::vector<Column>& cols) {
+  const auto scalar = [&](const char* name, const char* unit, const char* what, double (*get)(const State&, int), int key = 0) {
+    cols.push_back({name, unit, what, get, key, kServo, {}});
+  };
+  scalar("iteration", "1", "index k of the control update this row's twist comes from",
+         [](const State& s, int) { return static_cast<double>(s.servo.iteration); });
+  scalar("e_norm", "1", "|e|, Euclidean norm of the stacked feature error (the features' units)",
+         [](const State& s, int) { return s.servo.e_norm; });
+  scalar("gain", "1/s", "lambda of the update", [](const State& s, int) { return s.servo.gain; });
+  static constexpr const char* kKind[] = {"s_", "sd_", "e_"};
+  static constexpr const char* kWhat[] = {"feature", "desired feature", "feature error s - s*"};
+  for (int kind = 0; kind < 3; ++kind) {
+    int row = 0;
+    for (const ServoFeature& f : law.params().features) {
+      const auto comps = f.components();
+      const auto units = f.units();
+      for (std::size_t c = 0; c < comps.size(); ++c, ++row)
+        cols.push_back({kKind[kind] + f.name + "_" + comps[c], units[c], kWhat[kind], task_value, kind << 8 | row, kServo, {}});
+    }
+  }
+  static constexpr const char* kTwist[] = {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"};
+  for (int k = 0; k < 6; ++k)
+    cols.push_back({kTwist[k], k < 3 ? "m/s" : "rad/s", "commanded camera twist, camera frame",
+                    [](const State& s, int i) { return s.servo.v[i]; }, k, kServo, {}});
+  static constexpr const char* kPose[] = {"camera_x", "camera_y", "camera_z", "camera_tux", "camera_tuy", "camera_tuz"};
+  for (int k = 0; k < 6; ++k)
+    cols.push_back({kPose[k], k < 3 ? "m" : "rad", k < 3 ? "servo camera's true position, world" : "servo camera's true orientation, theta-u, world",
+                    camera_value, k, kServo, {}});
 }
 
 }  // namespace
@@ -164,7 +214,8 @@ std::vector<Column> csv_columns(const Model& m) {
                       c.fixed_unit ? c.fixed_unit : joint_unit(m.joint_kind(i), c.quantity),
                       c.what, c.get, i, c.group, c.name});
   }
-  if (m.vision) add_image_columns(*m.vision, cols);
+  if (m.vision) add_image_columns(*m.vision, m.servo.camera < 0, cols);
+  if (const auto* law = dynamic_cast<const VisualServoLaw*>(m.law.get())) add_servo_columns(*law, cols);
   return cols;
 }
 
@@ -197,7 +248,7 @@ bool glob_match(std::string_view pat, std::string_view s) {
 
 const std::vector<std::string>& column_groups() {
   static const std::vector<std::string> groups = {"all",    kState,   kReference, kTorques, kErrors,
-                                                  kImage,   kSensors, kRobot,     kCartesian};
+                                                  kImage,   kSensors, kRobot,     kCartesian, kServo};
   return groups;
 }
 

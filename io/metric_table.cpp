@@ -2,6 +2,7 @@
 
 #include "io/csv_writer.hpp"
 
+#include <cstdio>
 #include <limits>
 
 namespace vservo {
@@ -43,6 +44,37 @@ const std::vector<MetricColumn>& metric_columns() {
        [](const RunResult& r) { return r.metrics.saturated_time(); }},
       {"fault_detected_at", "fault detected at", Quantity::time, " (nan: never)", Shown::never,
        detection_times},
+  };
+  return table;
+}
+
+std::string servo_outcome(const RunResult& r) {
+  const ServoMetrics& s = r.metrics.servo;
+  char text[160];
+  if (s.converged)
+    std::snprintf(text, sizeof text, "converged in %ld iterations (t = %g s, |e| = %.3g)", s.iterations,
+                  s.t_converged, s.e_norm_final);
+  else if (r.diverged || r.failed)
+    std::snprintf(text, sizeof text, "did not converge: stopped after %ld iterations (|e| = %.3g)", s.iterations,
+                  s.e_norm_final);
+  else
+    std::snprintf(text, sizeof text, "did not converge in %ld iterations (|e| = %.3g)", s.iterations, s.e_norm_final);
+  return text;
+}
+
+const std::vector<ServoColumn>& servo_columns() {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  static const std::vector<ServoColumn> table = {
+      {"converged", "1", [](const ServoMetrics& s) { return s.converged ? 1.0 : 0.0; }},
+      {"iterations", "1", [](const ServoMetrics& s) { return static_cast<double>(s.iterations); }},
+      {"converged_at", "s", [](const ServoMetrics& s) { return s.converged ? s.t_converged : kNone; }},
+      {"e_norm_initial", "1", [](const ServoMetrics& s) { return s.e_norm_initial; }},
+      {"e_norm_final", "1", [](const ServoMetrics& s) { return s.e_norm_final; }},
+      {"image_path", "px", [](const ServoMetrics& s) { return s.image_path; }},
+      {"camera_path", "m", [](const ServoMetrics& s) { return s.camera_path; }},
+      {"min_margin", "px", [](const ServoMetrics& s) { return s.min_margin; }},
+      {"position_error", "m", [](const ServoMetrics& s) { return s.position_error; }},
+      {"rotation_error", "rad", [](const ServoMetrics& s) { return s.rotation_error; }},
   };
   return table;
 }

@@ -22,6 +22,18 @@ struct MetricColumn {
 
 const std::vector<MetricColumn>& metric_columns();
 
+// A visual-servo run's outcome in words: "converged in N iterations (t = T s)", "did not
+// converge in N iterations (|e| = E)", or the reason it stopped.
+std::string servo_outcome(const RunResult& r);
+
+// A visual-servo run's scalar metrics as the sweep summary's columns (metrics.servo's keys).
+struct ServoColumn {
+  const char* name;
+  const char* unit;
+  double (*get)(const ServoMetrics&);  // NaN: none
+};
+const std::vector<ServoColumn>& servo_columns();
+
 // The units of a metric's entries for the model's joints: "rad, rad, m", "s (nan: never)".
 std::string metric_unit(const MetricColumn& c, const Model& m);
 

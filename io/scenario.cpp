@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -586,7 +587,23 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
     cfg::fail(*top.node("vision"), "vision", "the SCARA is measured by its thesis cameras (cameras)");
   const int n = sc.model.dof();
   sc.model.limits = read_limits(top.section("limits"), n, scara ? nullptr : sc.model.arm.get());
-  read_controller(top.section("controller"), sc.model);
+  // The initial joints before the controller: a visual-servo target is placed from them.
+  Simulation initial;
+  initial.q0 = initial.qd0 = JointVec::Zero(n);
+  std::optional<Pose> camera_to_target;
+  if (top.has("initial")) {
+    Reader ini = top.section("initial");
+    initial.has_initial = true;
+    initial.q0 = ini.joint_vector("q", JointVec::Zero(n), n);
+    initial.qd0 = ini.joint_vector("qd", JointVec::Zero(n), n);
+    if (ini.has("camera_to_target")) camera_to_target = decode::read_pose(ini.section("camera_to_target"));
+    ini.finish();
+  }
+  sc.model.sim.q0 = initial.q0;
+  read_controller(top.section("controller"), sc.model, camera_to_target ? &*camera_to_target : nullptr);
+  if (sc.model.servo.camera >= 0 && top.has("trajectory"))
+    cfg::fail(*top.node("trajectory"), "trajectory",
+              "a visual_servo law's goal is controller.goal (the desired camera-to-target pose), not a trajectory");
   sc.model.trajectory = read_trajectory(top.section("trajectory"), n, scara);
   sc.model.errors = read_errors(top.section("errors"), n);
   const auto needs_scara = [&](const char* section, const char* key, bool on, const char* what) {
@@ -604,13 +621,9 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
               "image noise is the thesis cameras': this robot has none");
   read_fault_tolerance(top, sc.model);
   sc.model.sim = read_simulation(top.section("simulation"));
-  if (top.has("initial")) {
-    Reader ini = top.section("initial");
-    sc.model.sim.has_initial = true;
-    sc.model.sim.q0 = ini.joint_vector("q", JointVec::Zero(n), n);
-    sc.model.sim.qd0 = ini.joint_vector("qd", JointVec::Zero(n), n);
-    ini.finish();
-  }
+  sc.model.sim.has_initial = initial.has_initial;
+  sc.model.sim.q0 = initial.q0;
+  sc.model.sim.qd0 = initial.qd0;
   {
     Reader out = top.section("output");
     sc.output.file = out.text("file", "");

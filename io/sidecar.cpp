@@ -17,6 +17,17 @@ nlohmann::json arr(const JointVec& v) {
 }
 }  // namespace
 
+nlohmann::json servo_json(const ServoMetrics& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ServoColumn& c : servo_columns()) {
+    const double v = c.get(s);
+    j[c.name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  }
+  j["converged"] = s.converged;
+  j["iterations"] = s.iterations;
+  return j;
+}
+
 nlohmann::json metrics_json(const RunResult& r) {
   const Metrics& m = r.metrics;
   nlohmann::json j = {
@@ -29,6 +40,7 @@ nlohmann::json metrics_json(const RunResult& r) {
       {"recovery_started_at", m.t_switch < 0 ? nlohmann::json(nullptr) : nlohmann::json(m.t_switch)},
   };
   for (const MetricColumn& c : metric_columns()) j[c.name] = arr(c.get(r));
+  if (m.servo.enabled) j["servo"] = servo_json(m.servo);
   return j;
 }
 

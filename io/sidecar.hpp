@@ -14,6 +14,8 @@ namespace vservo {
 
 // The metrics of a run, with units in the key names' documentation (docs/scenario-schema.md).
 nlohmann::json metrics_json(const RunResult& r);
+// A visual-servo run's outcome: metrics.servo (docs/visual-servoing.md#metrics).
+nlohmann::json servo_json(const ServoMetrics& s);
 
 nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::string& csv_path,
                             long rows);

@@ -172,7 +172,7 @@ std::string csv_line(const std::vector<std::string>& fields) {
   return s;
 }
 
-std::string summary_row(const SweepRun& run, const RunResult& r) {
+std::string summary_row(const SweepRun& run, const RunResult& r, bool servo) {
   std::vector<std::string> f;
   f.push_back(std::to_string(run.index));
   for (const auto& v : run.values) f.push_back(v);
@@ -184,6 +184,11 @@ std::string summary_row(const SweepRun& run, const RunResult& r) {
   f.push_back(r.diverged ? "1" : "0");
   f.push_back(r.failed ? "1" : "0");
   f.push_back(std::to_string(r.steps));
+  if (servo)
+    for (const ServoColumn& c : servo_columns()) {
+      const double v = c.get(r.metrics.servo);
+      f.push_back(std::isfinite(v) ? number_text(v) : "nan");
+    }
   return csv_line(f);
 }
 
@@ -453,6 +458,7 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
   const Scenario base = decode_scenario(root_, spec_.scenario);
   base_seed_ = base.model.seed;
   dof_ = base.model.dof();
+  servo_ = base.model.servo.camera >= 0;
   base_parameters_ = base.resolved;
   for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
     const SweepAxis& a = spec_.axes[i];
@@ -532,6 +538,8 @@ std::vector<std::string> Sweep::header() const {
   h.push_back("diverged");
   h.push_back("failed");
   h.push_back("steps");
+  if (servo_)
+    for (const ServoColumn& c : servo_columns()) h.push_back(c.name);
   return h;
 }
 
@@ -615,7 +623,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
           r = vservo::run(sc.model, sc.output.log_every, nullptr);
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-        const std::string line = summary_row(run, r);
+        const std::string line = summary_row(run, r, sweep.servo());
         std::string tline = std::to_string(run.index) + ",";
         append_number(tline, wall);
         tline += '\n';

@@ -79,6 +79,7 @@ class Sweep {
 
   // The summary header, and the row of one finished run.
   std::vector<std::string> header() const;
+  bool servo() const { return servo_; }
   // The axes' groups (a plain axis alone, zipped axes together): the first axis of each.
   const std::vector<std::size_t>& groups() const { return groups_; }
 
@@ -87,6 +88,7 @@ class Sweep {
   long total_ = 0;
   std::uint64_t base_seed_ = 0;
   int dof_ = 0;  // the base scenario's joints: the summary's metric columns per joint
+  bool servo_ = false;  // a visual-servo law: the summary has the servo metrics' columns too
   nlohmann::json base_parameters_;
   std::vector<SweepRun> runs_;
   std::vector<std::size_t> groups_;

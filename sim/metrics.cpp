@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/vision/feature_vision.hpp"
+
 namespace vservo {
 
 Metrics::Metrics(int n) {
@@ -34,7 +36,52 @@ JointVec Metrics::settling_time() const {
 
 JointVec Metrics::saturated_time() const { return saturated_steps * dt; }
 
+namespace {
+
+// (servo memory, the servo camera's delivered image and true pose, the target's pose) => servo
+void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
+  const FeatureVision& v = *model.vision;
+  const std::size_t c = static_cast<std::size_t>(model.servo.camera);
+  const CameraModel& cam = *v.cameras()[c].actual;
+  const ServoMemory& sv = s.servo;
+  const bool first = !sm.enabled;
+  sm.enabled = true;
+  const Pose target = v.feature_frame_pose(model.servo.target, s.arm.get(), s.arm_data.get(), s.q, s.t);
+  const Pose o_T_c = target.inverse(Eigen::Isometry) * s.servo_camera;
+  const Pose o_T_cd = model.servo.goal.inverse(Eigen::Isometry);
+  const Eigen::Vector3d camera = o_T_c.translation();
+  sm.position_error = (camera - o_T_cd.translation()).norm();
+  sm.rotation_error = Eigen::AngleAxisd(o_T_cd.linear().transpose() * o_T_c.linear()).angle();
+  if (!first) sm.camera_path += (camera - sm.last_camera).norm();
+  sm.last_camera = camera;
+  if (first) sm.min_margin = std::numeric_limits<double>::infinity();
+  if (sv.iteration != sm.iterations) {
+    if (sv.iteration == 0) sm.e_norm_initial = sv.e_norm;
+    sm.e_norm_final = sv.e_norm;
+    sm.iterations = sv.iteration;
+    if (sv.converged && !sm.converged) sm.converged = true, sm.t_converged = s.t;
+  }
+  if (s.image_frame[c] == sm.frame) return;
+  sm.frame = s.image_frame[c];
+  const CameraImage& img = s.images[c];
+  std::size_t p = 0;
+  for (std::size_t i = 0; i < img.size(); ++i) {
+    if (!std::holds_alternative<ScenePoint>(v.scene()[i].shape)) continue;
+    const FeatureImage& fi = img[i];
+    if (fi.why == Visibility::behind) continue;
+    const Eigen::Vector2d px(fi.value[0], fi.value[1]);
+    const double margin = std::min({px.x(), cam.width() - px.x(), px.y(), cam.height() - px.y()});
+    sm.min_margin = std::min(sm.min_margin, margin);
+    if (p == sm.last_px.size()) sm.last_px.push_back(px);  // the first frame
+    sm.image_path += (px - sm.last_px[p]).norm();
+    sm.last_px[p++] = px;
+  }
+}
+
+}  // namespace
+
 void accumulate(Metrics& m, const Model& model, const State& s) {
+  if (model.servo.camera >= 0) accumulate_servo(m.servo, model, s);
   ++m.samples;
   m.dt = model.sim.dt;
   m.t_last = s.t;

@@ -6,6 +6,26 @@
 
 namespace vservo {
 
+// A visual-servo run's outcome (docs/visual-servoing.md#metrics). Image quantities are the
+// servo camera's delivered pixels of every scene point; the camera path is relative to the
+// target (eye-in-hand: the camera's path; eye-to-hand: the target's seen from the camera).
+struct ServoMetrics {
+  bool enabled = false;       // a visual-servo law runs
+  long iterations = -1;       // index k of the last control update
+  bool converged = false;
+  double t_converged = -1.0;  // s; -1: not converged
+  double e_norm_initial = 0.0, e_norm_final = 0.0;  // |e| at the first and last update
+  double image_path = 0.0;    // px, summed over the points: the length of their image paths
+  double camera_path = 0.0;   // m, the camera origin's path relative to the target
+  double min_margin = 0.0;    // px, the least distance of a point to the image border (< 0: out)
+  // The true camera against the goal at the last step: |o_t_c - o_t_c*| (m) and the angle of
+  // c*_R_c (rad), the pose the task was meant to reach.
+  double position_error = 0.0, rotation_error = 0.0;
+  std::vector<Eigen::Vector2d> last_px;  // the points' pixels at the last update
+  Eigen::Vector3d last_camera = Eigen::Vector3d::Zero();  // m, target frame
+  long frame = -1;            // the delivered frame of the last update
+};
+
 struct Metrics {
   long samples = 0;
   double dt = 0.0;                        // s, the step
@@ -23,6 +43,7 @@ struct Metrics {
   long false_alarms = 0;                  // declarations on a joint without an active fault
   double t_switch = -1.0;                 // s, when recovery started; -1: never
   bool reached_after = false;             // a sample at t >= transient (else the *_after are none)
+  ServoMetrics servo;
 
   explicit Metrics(int n = kScaraJoints);
   int dof() const { return static_cast<int>(max_abs_e.size()); }

@@ -235,6 +235,12 @@ struct MetricsConfig {
   JointVec settling_band = joints(0.003, 0.003, 0.003);  // |e_true| band for settling time, rad, rad, m
 };
 
+struct ServoTask {
+  int camera = -1;  // the listed camera the law servos with
+  int target = -1;  // a scene feature on the law's target (its frame is the target's)
+  Pose goal = Pose::Identity();  // c*_T_o, the desired camera-to-target pose
+};
+
 struct PixelMeasurement;  // sim/camera.hpp
 class JointVision;        // sim/measure/joint_vision.hpp
 class ControlLaw;         // sim/control/law.hpp
@@ -258,6 +264,9 @@ struct Model {
   Controller controller;  // the thesis PD law (`law` null)
   // Any other control law (controller.type); null: the thesis PD of `controller`, the fast path.
   std::shared_ptr<const ControlLaw> law;
+  // A visual-servo law's camera, target and goal, for the trace and the servo metrics;
+  // camera -1: no visual-servo law.
+  ServoTask servo;
   // The joint loop that tracks a velocity law's qd_ref on an arm with dynamics.
   std::shared_ptr<const InnerLoop> inner;
   Trajectory trajectory = Traj1{};

@@ -94,9 +94,11 @@ void measure_listed_cameras(const Model& m, State& s) {
       ring.push_slot();
       ring.schedule(timing.frame_rate, s.t);
     }
-    s.images[c] = ring.delivered(timing.latency, s.camera_frame[c]);
-    v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
+    s.images[c] = ring.delivered(timing.latency, s.image_frame[c]);
+    // a visual-servo law's goal is its s*, not an image of a joint reference
+    if (m.servo.camera < 0) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
   }
+  if (m.servo.camera >= 0) s.servo_camera = v.camera_pose(m.servo.camera, s.arm.get(), s.arm_data.get(), s.q, true);
 }
 
 }  // namespace
@@ -198,7 +200,7 @@ State initial_state(const Model& m) {
     const std::size_t n = m.vision->cameras().size();
     s.rng_camera = Rng(m.seed, Stream::cameras);
     s.camera_frames.resize(n);
-    s.camera_frame.assign(n, 0);
+    s.image_frame.assign(n, 0);
     s.images.resize(n);
     s.images_des.resize(n);
   }
@@ -266,6 +268,11 @@ RunResult run(const Model& m, long log_every, const std::function<void(const Sta
       break;
     }
     accumulate(result.metrics, m, s);
+    if (s.servo.stop) {
+      // A visual-servo law ended the run: this row is its last (converged, or out of iterations).
+      if (on_row) on_row(s);
+      break;
+    }
     if (on_row && k % log_every == 0) on_row(s);
     stage_integrate(m, s);
     ++result.steps;

@@ -22,7 +22,7 @@ void stage_robot(const Model& m, State& s);
 // thesis cameras: (q, robot, ref.q, rng_image) => origins, img, q_img, origins_des, img_des,
 //   q_des_img; a general arm's joint vision: (q, arm, ref.q, rng_image) => q_img, q_des_img;
 //   listed cameras: (q, arm, t, ref.q, rng_camera, camera_frames) => camera_frames,
-//   camera_frame, images, images_des
+//   image_frame, images, images_des; the servo camera's true pose => servo_camera
 void stage_measure(const Model& m, State& s);
 // (q, qd, t, rng_sensors) => q_sens, qd_sens, sens_valid
 void stage_sense(const Model& m, State& s);

@@ -42,6 +42,26 @@ using FrameQueue = FrameRing<ImagePoints>;  // the thesis cameras' frames
 template <typename T>
 using PerJoint = std::array<T, kMaxJoints>;
 
+// A visual-servo law's task (sim/control/visual_servo.hpp): the stacked features of the last
+// control update and the twist it commands. Rows in the features' own units (normalised image
+// coordinates, m, rad).
+inline constexpr int kMaxTaskRows = 32;
+using ServoVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTaskRows, 1>;
+struct ServoMemory {
+  ServoVec s, s_des, e;      // features, desired features, e = s - s* (angles wrapped)
+  double e_norm = 0.0;      // |e|, Euclidean
+  double gain = 0.0;        // lambda of the last update, 1/s
+  Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();   // camera twist, camera frame, m/s, rad/s
+  Eigen::Matrix<double, 6, 1> v0 = Eigen::Matrix<double, 6, 1>::Zero();  // smooth start: L+ e at the first update
+  double t0 = 0.0;          // s, the first update's time
+  long iteration = -1;      // index k of the last update (k twists commanded before it); -1: none yet
+  long frame = -1;          // the delivered frame the last update used
+  bool converged = false;   // |e| below the stop threshold at the last update
+  bool stop = false;        // the run ends after this step: converged or out of iterations
+  Eigen::Isometry3d estimate = Eigen::Isometry3d::Identity();  // c_T_o, the pose estimator's
+  bool has_estimate = false;
+};
+
 // What the control law keeps between steps and what it commands: the only part of the state
 // it may write. It reads an Observation, never the rest of the state.
 struct ControlMemory {
@@ -54,6 +74,7 @@ struct ControlMemory {
   JointVec qd_ref;    // velocity laws: joint-velocity reference, rad/s or m/s
   JointVec integral;  // inner loop: integral of qd_ref - qd (a position error), rad or m
   std::shared_ptr<RobotData> law_data;  // the law's scratch space (ControlLaw::make_data)
+  ServoMemory servo;                    // visual-servo laws: the task
 };
 
 // What a controller sees: time, the reference, delivered images (as joint values), sensor
@@ -70,6 +91,7 @@ struct Observation {
   PerJoint<Source> source{};  // what measures each joint for the controller       (detect)
   std::vector<CameraImage> images;      // each listed camera's delivered image    (measure)
   std::vector<CameraImage> images_des;  // each listed camera's desired image      (measure)
+  std::vector<long> image_frame;  // index of the frame each listed camera delivers  (measure)
   int dof() const { return static_cast<int>(q_img.size()); }
 };
 
@@ -95,7 +117,7 @@ struct State : Observation, ControlMemory {  // Joint-indexed vectors have the r
   ImagePoints img;          // digital coordinates of the robot, px        (measure)
   ImagePoints img_des;      // digital coordinates of the desired pose, px (measure)
   std::vector<FrameRing<CameraImage>> camera_frames;  // each listed camera's frames (measure)
-  std::vector<long> camera_frame;  // index of the frame each listed camera delivers    (measure)
+  Pose servo_camera = Pose::Identity();  // the servo camera's true world pose     (measure)
   Rng rng_camera;                  // the listed cameras' image noise                   (measure)
   std::shared_ptr<RobotData> nominal_data;  // the nominal arm's scratch (desired images, inner loop)
 

@@ -110,7 +110,7 @@ TEST_CASE("a listed camera delivers, at its rate, the frame taken latency frames
     v.capture(0, m.arm.get(), data.get(), at.q, at.t, no_noise, want);
     v.desired(0, m.arm.get(), data.get(), rows[k].ref.q, rows[k].t, want_des);
     INFO("step " << k << ", frame " << delivered);
-    REQUIRE(rows[k].camera_frame[0] == delivered);
+    REQUIRE(rows[k].image_frame[0] == delivered);
     CHECK(rows[k].images[0] == want);
     CHECK(rows[k].images_des[0] == want_des);
   }

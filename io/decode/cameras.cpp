@@ -44,17 +44,6 @@ int read_frame(Reader& r, const Model& m) {
   return i;
 }
 
-// translation (m) and rotation (theta-u, rad) => the pose they give
-Pose read_pose(Reader r) {
-  const Vec3 t = r.vector<3>("translation", Vec3::Zero());
-  const Vec3 w = r.vector<3>("rotation", Vec3::Zero());
-  r.finish();
-  Pose p = Pose::Identity();
-  p.translation() = t;
-  if (w.norm() > 0.0) p.linear() = Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
-  return p;
-}
-
 CameraSpec read_camera(Reader& c, const Model& m, std::set<std::string>& names) {
   CameraSpec cam;
   cam.name = read_name(c, names);
@@ -149,6 +138,16 @@ SceneFeature read_feature(Reader& r, const Model& m, std::set<std::string>& name
 }
 
 }  // namespace
+
+Pose read_pose(Reader r) {
+  const Vec3 t = r.vector<3>("translation", Vec3::Zero());
+  const Vec3 w = r.vector<3>("rotation", Vec3::Zero());
+  r.finish();
+  Pose p = Pose::Identity();
+  p.translation() = t;
+  if (w.norm() > 0.0) p.linear() = Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
+  return p;
+}
 
 void read_camera_list(Reader& top, Model& m) {
   const Node* cams = top.node("cameras");

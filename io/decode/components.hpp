@@ -8,7 +8,16 @@ namespace vservo::decode {
 
 // controller: the law by `type` (pd, joint_velocity, cartesian_velocity) and the inner loop
 // => m.controller, m.law, m.inner. Needs m's robot.
-void read_controller(Reader r, Model& m);
+void read_controller(Reader r, Model& m, const Pose* camera_to_target = nullptr);
+
+// A pose as the scenarios write it: {translation: [m], rotation: [theta-u, rad]}.
+Pose read_pose(Reader r);
+
+// controller.type visual_servo => m.law (a VisualServoLaw), m.servo.
+// Needs m's robot, listed cameras and initial joints. camera_to_target (initial.camera_to_target,
+// or null): the world targets are placed so that the servo camera sees them at this pose at
+// t = 0, the target's features given relative to it => m.vision.
+void read_visual_servo(Reader& r, Model& m, const Pose* camera_to_target);
 
 // cameras (a list) and scene => m.vision. Needs m's robot (mounts and marks on its frames).
 void read_camera_list(Reader& top, Model& m);

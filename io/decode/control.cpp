@@ -2,6 +2,7 @@
 //   pd                  the thesis' independent-joint PD on image-space errors (the fast path)
 //   joint_velocity      qd_ref = qd_des + gain (q_des - q), tracked by the inner loop
 //   cartesian_velocity  a frame's pose or position error through the nominal Jacobian
+//   visual_servo        IBVS, PBVS, 2.5D on a listed camera's images (io/decode/servo.cpp)
 #include "io/decode/components.hpp"
 
 #include "sim/control/cartesian_velocity.hpp"
@@ -35,13 +36,14 @@ std::shared_ptr<const InnerLoop> read_inner(Reader r, int n) {
 
 }  // namespace
 
-void read_controller(Reader r, Model& m) {
-  enum class Type { pd, joint_velocity, cartesian_velocity };
+void read_controller(Reader r, Model& m, const Pose* camera_to_target) {
+  enum class Type { pd, joint_velocity, cartesian_velocity, visual_servo };
   const Node* type_node = r.node("type");
   const Type type = r.choice("type", Type::pd,
                              {{"pd", Type::pd},
                               {"joint_velocity", Type::joint_velocity},
-                              {"cartesian_velocity", Type::cartesian_velocity}});
+                              {"cartesian_velocity", Type::cartesian_velocity},
+                              {"visual_servo", Type::visual_servo}});
   const int n = m.dof();
   const bool kinematic = m.arm && m.arm->kinematic();
   const Node& at = type_node ? *type_node : r.anchor();
@@ -61,14 +63,19 @@ void read_controller(Reader r, Model& m) {
   const JointVec bound = m.limits.velocity_enabled
                              ? m.limits.velocity
                              : JointVec::Constant(n, std::numeric_limits<double>::infinity());
-  const bool feedforward = r.boolean("feedforward", true);
-  if (type == Type::joint_velocity) {
+  if (camera_to_target && type != Type::visual_servo)
+    cfg::fail(at, r.sub("type"), "initial.camera_to_target places a visual_servo law's target: this law has none");
+  if (type == Type::visual_servo) {
+    read_visual_servo(r, m, camera_to_target);
+  } else if (type == Type::joint_velocity) {
+    const bool feedforward = r.boolean("feedforward", true);
     JointVelocityParams p;
     p.lambda = r.joint_vector("gain", JointVec(), n, kNonNegative);
     p.max_velocity = bound;
     p.feed_forward = feedforward;
     m.law = std::make_shared<JointVelocityLaw>(p);
   } else {
+    const bool feedforward = r.boolean("feedforward", true);
     CartesianVelocityParams c;
     const std::string last = m.arm->frame_names().back();
     const std::string frame = r.text("frame", last);

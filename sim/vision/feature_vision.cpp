@@ -16,6 +16,11 @@ Pose frame_in_world(const RobotModel* robot, RobotData* data, const JointVec& q,
   return robot->frame_pose(*data, q, frame);
 }
 
+Pose mount_pose(const CameraMount& mount, const RobotModel* robot, RobotData* data, const JointVec& q) {
+  return mount.frame >= 0 ? frame_in_world(robot, data, q, mount.frame) * mount.frame_T_camera
+                          : mount.frame_T_camera;
+}
+
 // One camera's view for one capture: the model, where it is, the digitisation and the noise.
 struct View {
   const CameraModel& model;
@@ -89,9 +94,7 @@ void image(const View& view, const std::vector<SceneFeature>& scene, const Robot
 
 View make_view(const CameraModel& model, const CameraMount& mount, const CameraSpec& spec,
                const RobotModel* robot, RobotData* data, const JointVec& q, Rng* rng) {
-  const Pose world_T_camera = mount.frame >= 0
-                                  ? frame_in_world(robot, data, q, mount.frame) * mount.frame_T_camera
-                                  : mount.frame_T_camera;
+  const Pose world_T_camera = mount_pose(mount, robot, data, q);
   // the inverse as to_camera() takes it: a pinhole model sees what project(PinholeCamera) sees
   return {model, spec, world_T_camera, world_T_camera.inverse(Eigen::Isometry), rng};
 }
@@ -143,6 +146,18 @@ void FeatureVision::desired(int c, const RobotModel* robot, RobotData* data, con
   const CameraSpec& s = cameras_.at(static_cast<std::size_t>(c));
   image(make_view(*s.nominal, s.mount_nominal, s, robot, data, q_des, nullptr), scene_, robot,
         data, q_des, t, out);
+}
+
+Pose FeatureVision::camera_pose(int c, const RobotModel* robot, RobotData* data, const JointVec& q,
+                                bool actual) const {
+  const CameraSpec& s = cameras_.at(static_cast<std::size_t>(c));
+  return mount_pose(actual ? s.mount_actual : s.mount_nominal, robot, data, q);
+}
+
+Pose FeatureVision::feature_frame_pose(int f, const RobotModel* robot, RobotData* data,
+                                       const JointVec& q, double t) const {
+  const SceneFeature& sf = scene_.at(static_cast<std::size_t>(f));
+  return sf.frame >= 0 ? frame_in_world(robot, data, q, sf.frame) : sf.target.at(t);
 }
 
 }  // namespace vservo

@@ -86,6 +86,10 @@ class FeatureVision {
   // mount, no noise, digitised like the true one.
   void desired(int c, const RobotModel* robot, RobotData* data, const JointVec& q_des, double t,
                CameraImage& out) const;
+  // (robot at q) => camera c's world pose: the true mount (actual) or the nominal one.
+  Pose camera_pose(int c, const RobotModel* robot, RobotData* data, const JointVec& q, bool actual) const;
+  // (robot at q, t) => the world pose of the frame scene feature f is attached to.
+  Pose feature_frame_pose(int f, const RobotModel* robot, RobotData* data, const JointVec& q, double t) const;
 
  private:
   std::vector<CameraSpec> cameras_;

@@ -22,13 +22,13 @@ Matrix23d normalisation_jacobian(const Eigen::Vector3d& p) {
   return j;
 }
 
+}  // namespace
+
 Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& w) {
   Eigen::Matrix3d m;
   m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
   return m;
 }
-
-}  // namespace
 
 Eigen::Vector2d normalised(const Eigen::Vector3d& p_camera) {
   return p_camera.head<2>() / p_camera.z();

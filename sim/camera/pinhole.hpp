@@ -84,6 +84,9 @@ ImagePoint project(const PinholeCamera& cam, const Eigen::Vector3d& p_world);
 // d (u, v) / d p_camera of the analog distorted pixel (2 x 3, px/m)
 Matrix23d pixel_jacobian(const PinholeIntrinsics& k, const Eigen::Vector3d& p_camera);
 
+// [w]x: [w]x p = w x p
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& w);
+
 // Interaction matrix of a normalised point (x, y) at depth Z for the camera twist (v, w) in the
 // camera frame, d(x, y)/dt = L (v, w) (Chaumette & Hutchinson 2006, eq. 11)
 Matrix26d interaction_matrix(double x, double y, double Z);

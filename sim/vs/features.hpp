@@ -30,7 +30,8 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& theta_u);
 Pose3 pose(const Eigen::Vector3d& t, const Eigen::Vector3d& theta_u);
 Vec6 pose_vector(const Pose3& T);
 // d(theta u)/dt for s = theta u of c*_R_c when the camera turns at w (camera frame):
-// ds/dt = Lw w (Malis' L_theta_u).
+// ds/dt = Lw w (Malis' L_theta_u). With c*_R_c(t + dt) = c*_R_c exp([w dt]x) the middle term
+// of Lw is + (theta/2) [u]x (features.cpp; checked by finite differences).
 Eigen::Matrix3d theta_u_interaction(const Eigen::Vector3d& theta_u);
 
 // Image point: s = (x, y). L at depth Z > 0.
@@ -46,6 +47,8 @@ L2 point_interaction(double x, double y, double Z);
 struct Plane {
   double A = 0.0, B = 0.0, C = 0.0, D = 0.0;
 };
+// Throws std::invalid_argument when the image is not a line (the line through the optical
+// centre, or in a plane parallel to the image plane through it).
 Eigen::Vector2d line_value(const Eigen::Vector3d& P0, const Eigen::Vector3d& d, double theta_hint = 0.0);
 // A plane through the 3-D line that does not contain the optical centre (throws
 // std::invalid_argument if the line passes through it).
@@ -55,7 +58,7 @@ L2 line_interaction(double rho, double theta, const Plane& plane);
 // Segment: s = (xc, yc, l, alpha) of the image of end points P1, P2: the centre of the two
 // normalised image points, their distance, and alpha = atan2(y2 - y1, x2 - x1).
 Eigen::Vector4d segment_value(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2);
-// From the end points' normalised images and depths.
+// From the end points' normalised images and depths (distinct images: l > 0).
 L4 segment_interaction(double x1, double y1, double Z1, double x2, double y2, double Z2);
 
 // 3-D point in the camera frame: s = P. L = [-I, [P]x].

@@ -16,7 +16,8 @@ run_packages=(build-essential cmake libeigen3-dev libyaml-cpp-dev libcli11-dev n
               liburdfdom-dev)
 all_packages=(catch2 libbenchmark-dev python3-matplotlib parallel ffmpeg clang libclang-rt-14-dev
               pybind11-dev python3-dev python3-pandas python3-pytest python3-nbconvert
-              python3-nbclient python3-ipykernel help2man libhdf5-dev python3-h5py python3-tables)
+              python3-nbclient python3-ipykernel help2man libhdf5-dev python3-h5py python3-tables
+              libvisp-vs-dev libvisp-robot-dev)
 
 all=0 build=1
 while (($#)); do

@@ -53,3 +53,18 @@ add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_
          "${CMAKE_CXX_FLAGS}" "${CMAKE_BUILD_TYPE}" $<IF:$<BOOL:${VSERVO_HELP2MAN}>,1,0>
          ${install_test_python})
 set_tests_properties(install_consumer PROPERTIES LABELS install)
+
+# ViSP's four-point servo (test/visp/), an independent implementation of the classical IBVS and
+# PBVS to compare the simulator's kinematic laws with, where ViSP is installed (scripts/setup.sh
+# --all; the simulator itself never links it). C++17: ViSP 3.5's headers are not C++20.
+include(${PROJECT_SOURCE_DIR}/cmake/VservoVisp.cmake)
+if(VSERVO_VISP_FOUND)
+  add_executable(vservo-visp-reference visp/visp_reference.cpp)
+  set_target_properties(vservo-visp-reference PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(vservo-visp-reference PRIVATE vservo_visp)
+  if(TARGET vservo_warnings)
+    target_link_libraries(vservo-visp-reference PRIVATE vservo_warnings)
+  endif()
+else()
+  message(STATUS "ViSP not found (libvisp-vs-dev libvisp-robot-dev): no vservo-visp-reference")
+endif()

@@ -57,6 +57,8 @@ set_tests_properties(install_consumer PROPERTIES LABELS install)
 # ViSP's four-point servo (test/visp/), an independent implementation of the classical IBVS and
 # PBVS to compare the simulator's kinematic laws with, where ViSP is installed (scripts/setup.sh
 # --all; the simulator itself never links it). C++17: ViSP 3.5's headers are not C++20.
+# Debian's interpreter runs the comparison, where python3-pandas is.
+find_program(VSERVO_PYTHON3 python3 HINTS /usr/bin)
 include(${PROJECT_SOURCE_DIR}/cmake/VservoVisp.cmake)
 if(VSERVO_VISP_FOUND)
   add_executable(vservo-visp-reference visp/visp_reference.cpp)
@@ -65,6 +67,15 @@ if(VSERVO_VISP_FOUND)
   if(TARGET vservo_warnings)
     target_link_libraries(vservo-visp-reference PRIVATE vservo_warnings)
   endif()
+  # Skipped (77) until scenarios/vs/ibvs_4points.yaml exists.
+  add_test(NAME visp_ibvs_trajectory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/visp_test.sh
+           $<TARGET_FILE:vservo-sim> $<TARGET_FILE:vservo-visp-reference> ${PROJECT_SOURCE_DIR}
+           ${VSERVO_PYTHON3})
+  set_tests_properties(visp_ibvs_trajectory PROPERTIES SKIP_RETURN_CODE 77)
 else()
-  message(STATUS "ViSP not found (libvisp-vs-dev libvisp-robot-dev): no vservo-visp-reference")
+  message(STATUS "ViSP not found (libvisp-vs-dev libvisp-robot-dev): no vservo-visp-reference, "
+          "no visp_ibvs_trajectory test")
 endif()
+# The comparison script itself, on synthetic traces (no ViSP needed).
+add_test(NAME visp_compare_selftest COMMAND ${VSERVO_PYTHON3}
+         ${CMAKE_CURRENT_SOURCE_DIR}/visp_compare_selftest.py ${CMAKE_CURRENT_SOURCE_DIR}/visp_compare.py)

@@ -109,6 +109,21 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(vservo-bench bench/bench_sim.cpp)
   target_link_libraries(vservo-bench PRIVATE vservo::io benchmark::benchmark vservo_warnings)
+  # ViSP's own servo loop beside ours (BM_VispIbvs4PointsIteration) where ViSP is installed
+  # (scripts/setup.sh --all): the benchmark and the tests link it, never the simulator. In a
+  # C++17 object library, since ViSP 3.5's headers are not C++20.
+  include(cmake/VservoVisp.cmake)
+  if(VSERVO_VISP_FOUND)
+    add_library(vservo_bench_visp OBJECT bench/bench_visp.cpp)
+    set_target_properties(vservo_bench_visp PROPERTIES CXX_STANDARD 17)
+    target_include_directories(vservo_bench_visp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(vservo_bench_visp PRIVATE vservo_visp benchmark::benchmark vservo_warnings)
+    target_link_libraries(vservo-bench PRIVATE vservo_bench_visp vservo_visp)
+    target_compile_definitions(vservo-bench PRIVATE VSERVO_WITH_VISP)
+  else()
+    message(STATUS "ViSP not found (libvisp-vs-dev libvisp-robot-dev): vservo-bench without "
+            "BM_VispIbvs4PointsIteration")
+  endif()
 endif()
 
 # The tests last: the install test needs the Python package and the man page targets.

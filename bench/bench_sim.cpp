@@ -14,6 +14,8 @@
 //   BM_StepFreeCamera: ns per step of free_camera.yaml (the kinematic free body, the Cartesian
 //     law, one camera seeing four points at 30 Hz)
 //   BM_PumaKdlForwardDynamics: one KDL forward dynamics of the PUMA 560
+//   BM_VispIbvs4PointsIteration: ns per control iteration of ViSP's four-point IBVS
+//     (tutorial-ibvs-4pts.cpp; bench/bench_visp.cpp), where ViSP is installed
 // Run from the repository root: build/vservo-bench [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
@@ -26,6 +28,9 @@
 #include "io/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "vision/render.hpp"
+#ifdef VSERVO_WITH_VISP
+#include "bench/bench_visp.hpp"
+#endif
 
 namespace {
 
@@ -145,6 +150,12 @@ void BM_PumaKdlForwardDynamics(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_PumaKdlForwardDynamics)->Unit(benchmark::kNanosecond);
+
+#ifdef VSERVO_WITH_VISP
+// ViSP's loop as an independent reference for the kinematic servo's cost (BM_StepFreeCamera).
+void BM_VispIbvs4PointsIteration(benchmark::State& st) { vservo_visp::ibvs_4points_iteration(st); }
+BENCHMARK(BM_VispIbvs4PointsIteration);
+#endif
 
 }  // namespace
 

@@ -16,6 +16,8 @@
 //   BM_IbvsIteration: ns per control iteration of the kinematic 4-point IBVS (a whole step:
 //     capture, features, L, pseudo-inverse, twist, exact integration)
 //   BM_PumaKdlForwardDynamics: one KDL forward dynamics of the PUMA 560
+//   BM_VispIbvs4PointsIteration: ns per control iteration of ViSP's four-point IBVS
+//     (tutorial-ibvs-4pts.cpp; bench/bench_visp.cpp), where ViSP is installed
 // Run from the repository root: build/vservo-bench [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
@@ -28,6 +30,9 @@
 #include "io/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "vision/render.hpp"
+#ifdef VSERVO_WITH_VISP
+#include "bench/bench_visp.hpp"
+#endif
 
 namespace {
 
@@ -153,6 +158,12 @@ void BM_PumaKdlForwardDynamics(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_PumaKdlForwardDynamics)->Unit(benchmark::kNanosecond);
+
+#ifdef VSERVO_WITH_VISP
+// ViSP's loop as an independent reference for the kinematic servo's cost (BM_StepFreeCamera).
+void BM_VispIbvs4PointsIteration(benchmark::State& st) { vservo_visp::ibvs_4points_iteration(st); }
+BENCHMARK(BM_VispIbvs4PointsIteration);
+#endif
 
 }  // namespace
 

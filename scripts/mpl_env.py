@@ -38,3 +38,54 @@ def plot(prog):
         sys.stderr.write(f"{prog}: error: cannot import vservo.plot from {SOURCE} ({exc})\n")
         sys.exit(2)
     return vservo.plot
+
+
+def parser(prog, **kwargs):
+    """The script's argparse parser (description: its docstring as written, no usage line,
+    unless kwargs say otherwise) whose command-line errors are one line on stderr, exit 2
+    (argparse would print the usage first)."""
+    import argparse
+
+    class Parser(argparse.ArgumentParser):
+        def error(self, message):
+            self.exit(2, f"{prog}: error: {message} (see --help)\n")
+
+    options = dict(usage=argparse.SUPPRESS, formatter_class=argparse.RawDescriptionHelpFormatter)
+    options.update(kwargs)
+    return Parser(prog=prog, **options)
+
+
+def whole_number(low, high=None):
+    """An argparse type: a whole number from low (to high)."""
+    import argparse
+
+    def convert(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"'{text}': expected a whole number")
+        if value < low or (high is not None and value > high):
+            raise argparse.ArgumentTypeError(f"'{text}': expected "
+                                             + (f"{low} .. {high}" if high is not None
+                                                else f">= {low}"))
+        return value
+
+    return convert
+
+
+def fail(prog, message, code):
+    """One line on stderr; returns the exit code."""
+    sys.stderr.write(f"{prog}: error: {message}\n")
+    return code
+
+
+def guarded(prog, work, errors, interrupted="interrupted, nothing written"):
+    """work()'s exit code; an exception of `errors` ({class: exit code}) is one line on
+    stderr and its code, an interrupt (Ctrl-C) one line and 130."""
+    try:
+        return work()
+    except tuple(errors) as exc:
+        return fail(prog, exc, next(c for k, c in errors.items() if isinstance(exc, k)))
+    except KeyboardInterrupt:
+        sys.stderr.write(f"{prog}: {interrupted}\n")
+        return 130

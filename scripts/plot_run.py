@@ -103,25 +103,9 @@ def parse_mark(text):
     return value, label.strip() or f"t = {value:g} s"
 
 
-def dpi_value(text):
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}': expected a whole number")
-    if not 10 <= value <= 1200:
-        raise argparse.ArgumentTypeError(f"'{text}': expected 10 .. 1200")
-    return value
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        """One line on stderr and exit code 2 (argparse would print the usage first)."""
-        self.exit(2, f"{PROG}: error: {message} (see --help)\n")
-
-
 def build_parser():
-    p = Parser(
-        prog=PROG,
+    p = mpl_env.parser(
+        PROG, usage=None,
         description="Plot one vservo-sim run (thesis Figs 5.2-1 and 5.2-2) or overlay "
                     "several runs on the same panels.",
         epilog="Examples: scripts/plot_run.py runs/traj1.csv   |   scripts/plot_run.py "
@@ -147,7 +131,7 @@ def build_parser():
     p.add_argument("--mark", type=parse_mark, action="append", metavar="T:LABEL",
                    help="vertical line at t = T s on every time panel, LABEL in the legend "
                         "(repeatable), e.g. --mark '1.5:joint 2 sensor fails'")
-    p.add_argument("--dpi", type=dpi_value, metavar="N",
+    p.add_argument("--dpi", type=mpl_env.whole_number(10, 1200), metavar="N",
                    help=f"resolution of raster outputs (default {DPI})")
     p.add_argument("--full-resolution", action="store_true",
                    help="draw every row (no min/max decimation of long runs)")
@@ -187,11 +171,6 @@ def output_paths(args, runs, C):
     return paths, fmt
 
 
-def fail(msg, code):
-    sys.stderr.write(f"{PROG}: error: {msg}\n")
-    return code
-
-
 def main(argv=None):
     mpl_env.require(PROG)
     args = build_parser().parse_args(argv)
@@ -202,8 +181,10 @@ def main(argv=None):
     if args.full_resolution:
         vp.options.buckets = vp.options.path_points = None
     if args.labels is not None and len(args.labels) != len(args.csv):
-        return fail(f"--labels: {len(args.labels)} labels for {len(args.csv)} CSV files", 2)
-    try:
+        return mpl_env.fail(PROG, f"--labels: {len(args.labels)} labels for {len(args.csv)} "
+                            "CSV files", 2)
+
+    def work():
         runs = [C.Run(path) for path in args.csv]
         required = (T.REQUIRED_FIG1 + ([] if args.no_dynamics else T.REQUIRED_FIG2)
                     + (T.REQUIRED_IMAGE_ERRORS if args.image_errors else []))
@@ -228,15 +209,10 @@ def main(argv=None):
         if args.image_errors:
             figs.append((T.draw_image_errors(runs, title, vector, marks), paths[-1]))
         C.save_all(figs, fmt)
-    except C.InputError as exc:
-        return fail(str(exc), 2)
-    except C.OutputError as exc:
-        return fail(str(exc), 1)
-    except KeyboardInterrupt:
-        sys.stderr.write(f"{PROG}: interrupted, nothing written\n")
-        return 130
-    print("wrote " + " and ".join(paths))
-    return 0
+        print("wrote " + " and ".join(paths))
+        return 0
+
+    return mpl_env.guarded(PROG, work, {C.InputError: 2, C.OutputError: 1})
 
 
 if __name__ == "__main__":

@@ -67,25 +67,8 @@ def parse_where(text):
     return k.strip(), v.strip()
 
 
-def positive_int(text):
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}': expected a whole number")
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"'{text}': expected >= 1")
-    return value
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        """One line on stderr and exit code 2 (argparse would print the usage first)."""
-        self.exit(2, f"{PROG}: error: {message} (see --help)\n")
-
-
 def build_parser():
-    p = Parser(prog=PROG, description=__doc__, usage=argparse.SUPPRESS,
-               formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = mpl_env.parser(PROG, description=__doc__)
     p.add_argument("summary", metavar="DIR/summary.csv", help="sweep summary (or its folder)")
     p.add_argument("--x", metavar="KEY", help="column along x (a sweep axis)")
     p.add_argument("--y", metavar="KEY", help="column along y: heat map (needs --x)")
@@ -97,7 +80,7 @@ def build_parser():
     p.add_argument("-o", "--out", metavar="OUT.png", help="output file")
     p.add_argument("--log-x", action="store_true", help="logarithmic x axis")
     p.add_argument("--log-y", action="store_true", help="logarithmic metric axis (line plot)")
-    p.add_argument("--bins", type=positive_int, metavar="N", help="histogram bins")
+    p.add_argument("--bins", type=mpl_env.whole_number(1), metavar="N", help="histogram bins")
     p.add_argument("--title", help="figure title")
     return p
 
@@ -109,7 +92,8 @@ def main(argv=None):
     vp = mpl_env.plot(PROG)
     from vservo.plot import sweep as S
     vp.options.dpi = DPI
-    try:
+
+    def work():
         s = S.Summary(args.summary)
         out = args.out or os.path.join(os.path.dirname(os.path.abspath(s.path)),
                                        S.default_name(args.metric, args.x, args.y))
@@ -118,17 +102,10 @@ def main(argv=None):
                              bins=args.bins, title=args.title,
                              warn=lambda text: sys.stderr.write(f"{PROG}: warning: {text}\n"))
         S.save(fig, out)
-    except S.InputError as exc:
-        sys.stderr.write(f"{PROG}: error: {exc}\n")
-        return 2
-    except S.OutputError as exc:
-        sys.stderr.write(f"{PROG}: error: {exc}\n")
-        return 1
-    except KeyboardInterrupt:
-        sys.stderr.write(f"{PROG}: interrupted, nothing written\n")
-        return 130
-    print(f"wrote {out}")
-    return 0
+        print(f"wrote {out}")
+        return 0
+
+    return mpl_env.guarded(PROG, work, {S.InputError: 2, S.OutputError: 1})
 
 
 if __name__ == "__main__":

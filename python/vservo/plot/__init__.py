@@ -17,6 +17,14 @@ CSV the CLI wrote (its JSON sidecar beside it); several runs are a list of them.
     sweep_heatmap(summary, x, y, metric), sweep_lines(summary, x, metric, group=None),
     sweep_histogram(summary, metric), sweep_figure(summary, metrics, x=, y=, group=, where=)
                                  a sweep summary (vservo.sweep's DataFrame or DIR/summary.csv)
+    vs_panels(run)               a visual servo (IBVS, PBVS, 2.5D): the points in the image with
+                                 their goal, the feature errors, the camera twist, |e| (log), the
+                                 camera's 3-D path with the target
+    vs_compare(runs, x="t")      visual servos overlaid: |e| and the image error (px) on a log
+                                 scale, the image paths, the camera paths in the target's frame
+    vs_study(summary, x, metrics=("position_error", "converged_at"), group="controller.scheme")
+                                 a sweep of visual servos: each metric against the swept key, one
+                                 line per scheme (mean over the seeds, min-max band)
     save(fig, path)              write a figure, or figures with save_all([(fig, path), ...])
     options                      dpi, decimation (buckets, path_points), layout, font sizes
 
@@ -30,9 +38,11 @@ from .servo import error_norm, image_features, image_plane, overlay  # noqa: F40
 from .sweep import (Summary, sweep_figure, sweep_heatmap, sweep_histogram,  # noqa: F401
                     sweep_lines)
 from .thesis import thesis_panels  # noqa: F401
+from .vs import vs_compare, vs_panels, vs_study  # noqa: F401
 
 __all__ = ["thesis_panels", "error_norm", "image_plane", "overlay", "sweep_heatmap",
-           "sweep_lines", "sweep_histogram", "sweep_figure", "save", "save_all", "options",
+           "sweep_lines", "sweep_histogram", "sweep_figure", "vs_panels", "vs_compare",
+           "vs_study", "save", "save_all", "options",
            "Run", "Summary", "InputError", "OutputError"]
 
 

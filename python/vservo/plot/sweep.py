@@ -41,6 +41,22 @@ METRICS = {
 }
 
 
+# The visual servo's metrics (metrics.servo of a run's sidecar, columns of a sweep summary)
+SERVO_METRICS = {
+    "converged": "converged (fraction of runs)",
+    "iterations": "control updates",
+    "converged_at": "converged at [s]",
+    "e_norm_initial": "initial |e|",
+    "e_norm_final": "final |e|",
+    "image_path": "image path, all points [px]",
+    "camera_path": "camera path [m]",
+    "min_margin": "least margin to the image border [px]",
+    "position_error": "final position error [m]",
+    "rotation_error": "final rotation error [rad]",
+    "failed": "failed (fraction of runs)",
+}
+
+
 JOINT_UNITS = {"e": ("rad", "rad", "m"), "tau": ("N m", "N m", "N"), "s": ("s", "s", "s")}
 
 
@@ -57,7 +73,7 @@ def metric_label(col):
         return "diverged (fraction of runs)"
     if col == "steps":
         return "steps integrated"
-    return col
+    return SERVO_METRICS.get(col, col)
 
 
 def key_label(key):
@@ -86,7 +102,18 @@ def key_label(key):
         "metrics.transient": "transient [s]  (metrics.transient)",
         "errors.link_length.redraw_period": "link error redraw period [s]",
         "seed": "seed",
+        "controller.scheme": "scheme",
+        "controller.depth_scale": "depth scale  (controller.depth_scale)",
+        "controller.gain": "gain lambda [1/s]  (controller.gain)",
     }
+    m = re.fullmatch(r"cameras\.(\w+)\.(noise\.sigma|error\.(fx|fy|cx|cy))", key)
+    if m:
+        what = {"noise.sigma": "image noise sigma", "error.fx": "focal length error fx",
+                "error.fy": "focal length error fy", "error.cx": "principal point error cx",
+                "error.cy": "principal point error cy"}[m.group(2)]
+        return f"{what} [px]  ({key})"
+    if re.fullmatch(r"\|cameras\.\w+\.error\.mount\.rotation\|", key):
+        return f"mount rotation error [rad]  ({key[1:-1]}, its norm)"
     return fixed.get(key, key)
 
 
@@ -487,15 +514,7 @@ def sweep_figure(summary, metrics, x=None, y=None, group=None, where=(), log_x=F
         s.require(m, "--metric")
         if m in s.axes or m in ("run", "seed"):
             raise InputError(f"--metric '{m}': is a sweep axis, not a metric")
-    for k, v in where:
-        s.require(k, "--where")
-        v = cell_text(v) if not isinstance(v, str) else v
-        fv = as_float(v)
-        mask = [t == v or (fv is not None and as_float(t) == fv) for t in s.cols[k]]
-        if not any(mask):
-            raise InputError(f"--where {k}={v}: no run has that value (values: "
-                             f"{', '.join(ordered_values(s.cols[k])[0][:10])})")
-        s.keep(mask)
+    select_rows(s, where)
     used = {x, y, group} | {k for k, _ in where}
     for a in s.axes:
         if a not in used and len(set(s.cols[a])) > 1 and warn:
@@ -528,6 +547,21 @@ def sweep_figure(summary, metrics, x=None, y=None, group=None, where=(), log_x=F
         title += f"  [{nd} diverged run{'s' if nd > 1 else ''} left out]"
     fig.suptitle(title, fontsize=options.suptitle - 1)
     return fig
+
+
+def select_rows(s, where):
+    """Keep (in s) only the rows whose column KEY holds VALUE, for each (KEY, VALUE) of
+    where (a number matches its other spellings: 0.5 and 5e-1); returns s."""
+    for k, v in where:
+        s.require(k, "--where")
+        v = cell_text(v) if not isinstance(v, str) else v
+        fv = as_float(v)
+        mask = [t == v or (fv is not None and as_float(t) == fv) for t in s.cols[k]]
+        if not any(mask):
+            raise InputError(f"--where {k}={v}: no run has that value (values: "
+                             f"{', '.join(ordered_values(s.cols[k])[0][:10])})")
+        s.keep(mask)
+    return s
 
 
 def copy_summary(s):

@@ -611,12 +611,13 @@ class Report:
 
 
 class Progress:
-    """One line on stderr per chapter or figure group: the report takes a minute."""
+    """One line on stderr per chapter or figure group: the report takes a minute. prog: the
+    script named at the start of each line."""
 
-    def __init__(self, stream):
-        self.stream, self.t0 = stream, time.monotonic()
+    def __init__(self, stream, prog=PROG):
+        self.stream, self.t0, self.prog = stream, time.monotonic(), prog
 
     def __call__(self, text):
         if self.stream is not None:
-            self.stream.write(f"{PROG}: [{time.monotonic() - self.t0:.0f} s] {text}\n")
+            self.stream.write(f"{self.prog}: [{time.monotonic() - self.t0:.0f} s] {text}\n")
             self.stream.flush()

@@ -1,5 +1,5 @@
 """The document: the text between `<!-- generated: KEY -->` and `<!-- end -->` replaced by
-the report's section KEY, everything else left as it is."""
+the report's section KEY, everything else left as it is (rewrite); or a whole page (write)."""
 
 import os
 import re
@@ -35,11 +35,20 @@ def rewrite(doc, sections):
         raise ReportError(f"{doc}: generated section(s) {', '.join(dup)} appear more than once")
     if new == text:
         return False
+    write(doc, new)
+    return True
+
+
+def write(doc, text):
+    """doc's new text, written under a temporary name beside it and renamed when complete."""
     d = os.path.dirname(os.path.abspath(doc))
-    fd, tmp = tempfile.mkstemp(prefix=".reproduction.", suffix=".tmp", dir=d)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(doc)}.", suffix=".tmp", dir=d)
+    except OSError as exc:
+        raise ReportError(f"{doc}: cannot write ({exc.strerror or exc})")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(new)
+            f.write(text)
         os.chmod(tmp, 0o644)
         os.replace(tmp, doc)
     except OSError as exc:
@@ -48,5 +57,4 @@ def rewrite(doc, sections):
         except OSError:
             pass
         raise ReportError(f"{doc}: cannot write ({exc.strerror or exc})")
-    return True
 

@@ -16,6 +16,7 @@
 #include "sim/camera/orthographic.hpp"
 #include "sim/camera/pinhole_model.hpp"
 #include "sim/control/cartesian_velocity.hpp"
+#include "sim/control/visual_servo.hpp"
 #include "sim/control/inner_loop.hpp"
 #include "sim/control/joint_velocity.hpp"
 #include "sim/estimators/puma_lines_vision.hpp"
@@ -327,6 +328,14 @@ const std::string kFreeCam =
     "controller: {type: cartesian_velocity}\n"
     "cameras: [{name: cam, mount: {frame: body}}, {name: fixed}]\n"
     "scene: [{name: p}, {name: s, type: segment}, {name: l, type: line}, {name: m, frame: body}]\n";
+// A free-flying camera servoing on four points and a line: the visual_servo keys' base.
+const std::string kServo =
+    "robot: {type: free_body}\n"
+    "cameras: [{name: cam, mount: {frame: body}}, {name: cam2, mount: {frame: body}}]\n"
+    "scene: [{name: p1, point: [-0.1, -0.1, 0]}, {name: p2, point: [0.1, -0.1, 0]},"
+    " {name: p3, point: [0.1, 0.1, 0]}, {name: p4, point: [-0.1, 0.1, 0]},"
+    " {name: l, type: line, point: [0, 0, 0], direction: [1, 0, 0]}]\n"
+    "controller: {type: visual_servo, goal: {translation: [0, 0, 0.75]}}\n";
 // A scaled orthographic camera (it sees no lines).
 const std::string kOrtho = "robot: {type: free_body}\n"
                            "controller: {type: cartesian_velocity}\n"
@@ -351,6 +360,9 @@ const vservo::SceneFeature& feature(const vservo::Scenario& s, std::size_t i) {
 }
 const vservo::CartesianVelocityParams& cartesian(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::CartesianVelocityLaw&>(*s.model.law).params();
+}
+const vservo::VisualServoParams& servo(const vservo::Scenario& s) {
+  return dynamic_cast<const vservo::VisualServoLaw&>(*s.model.law).params();
 }
 const vservo::JointVelocityParams& joint_law(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::JointVelocityLaw&>(*s.model.law).params();
@@ -588,6 +600,54 @@ std::vector<KeyCheck> key_checks() {
       {"controller.task", {"controller.task=position"},
        [](const Scenario& s) { return cartesian(s).task == vservo::CartesianTask::position; }, 0, kFreeCam},
       {"controller.damping", {"controller.damping=0.01"}, [](const Scenario& s) { return cartesian(s).damping == 0.01; }, 0, kFreeCam},
+      // visual_servo
+      {"controller.camera", {"controller.camera=cam2"}, [](const Scenario& s) { return servo(s).camera == 1; }, 0, kServo},
+      {"controller.scheme", {"controller.scheme=pbvs"},
+       [](const Scenario& s) { return servo(s).features.size() == 1 && servo(s).features[0].type == vservo::ServoFeatureType::pose; },
+       0, kServo},
+      {"controller.translation", {"controller.scheme=pbvs", "controller.translation=camera_to_target"},
+       [](const Scenario& s) { return servo(s).features[0].translation == vservo::vs::PoseTranslation::camera_to_target; }, 0, kServo},
+      {"controller.reference_point", {"controller.scheme=2.5d", "controller.reference_point=p3"},
+       [](const Scenario& s) { return servo(s).features[0].type == vservo::ServoFeatureType::hybrid && servo(s).features[0].scene == 2; },
+       0, kServo},
+      {"controller.features", {"controller.features=[{of: p2}, {of: l, type: line}]"},
+       [](const Scenario& s) { return servo(s).features.size() == 2 && servo(s).features[1].scene == 4; }, 0, kServo},
+      {"controller.features[i].type", {"controller.features=[{of: p2, type: point3d}]"},
+       [](const Scenario& s) { return servo(s).features[0].type == vservo::ServoFeatureType::point3d; }, 0, kServo},
+      {"controller.features[i].of", {"controller.features=[{of: p3}]"},
+       [](const Scenario& s) { return servo(s).features[0].scene == 2; }, 0, kServo},
+      {"controller.features[i].name", {"controller.features=[{of: p3, name: q}]"},
+       [](const Scenario& s) { return servo(s).features[0].name == "q"; }, 0, kServo},
+      {"controller.features[i].translation", {"controller.features=[{type: pose, translation: camera_to_target}]"},
+       [](const Scenario& s) { return servo(s).features[0].translation == vservo::vs::PoseTranslation::camera_to_target; }, 0, kServo},
+      {"controller.goal.translation", {"controller.goal.translation=[0, 0.1, 0.5]"},
+       [](const Scenario& s) { return servo(s).cd_T_o.translation() == vservo::Vec3(0, 0.1, 0.5); }, 0, kServo},
+      {"controller.goal.rotation", {"controller.goal.rotation=[0, 0, 0.3]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(servo(s).cd_T_o), {0, 0, 0.3}); }, 0, kServo},
+      {"controller.interaction", {"controller.interaction=mean"},
+       [](const Scenario& s) { return servo(s).interaction == vservo::InteractionAt::mean; }, 0, kServo},
+      {"controller.depth", {"controller.depth=estimated"},
+       [](const Scenario& s) { return servo(s).depth == vservo::DepthFrom::estimated; }, 0, kServo},
+      {"controller.depth_scale", {"controller.depth_scale=1.5"}, [](const Scenario& s) { return servo(s).depth_scale == 1.5; }, 0, kServo},
+      {"controller.gain.at_zero", {"controller.gain={at_zero: 5}"},
+       [](const Scenario& s) { return servo(s).adaptive && servo(s).adaptive_gain.at_zero == 5; }, 0, kServo},
+      {"controller.gain.at_infinity", {"controller.gain={at_infinity: 0.3}"},
+       [](const Scenario& s) { return servo(s).adaptive && servo(s).adaptive_gain.at_infinity == 0.3; }, 0, kServo},
+      {"controller.gain.slope_at_zero", {"controller.gain={slope_at_zero: 20}"},
+       [](const Scenario& s) { return servo(s).adaptive && servo(s).adaptive_gain.slope_at_zero == 20; }, 0, kServo},
+      {"controller.smooth_start", {"controller.smooth_start=3"}, [](const Scenario& s) { return servo(s).mu == 3; }, 0, kServo},
+      {"controller.secondary", {"controller.secondary=[0, 0, 0.1, 0, 0, 0]"},
+       [](const Scenario& s) { return servo(s).secondary[2] == 0.1 && servo(s).secondary.norm() == 0.1; }, 0, kServo},
+      {"controller.stop.e_norm", {"controller.stop.e_norm=0.002"}, [](const Scenario& s) { return servo(s).stop_e_norm == 0.002; }, 0, kServo},
+      {"controller.stop.iterations", {"controller.stop.iterations=77"}, [](const Scenario& s) { return servo(s).max_iterations == 77; }, 0, kServo},
+      {"controller.stop.at_convergence", {"controller.stop.at_convergence=false"},
+       [](const Scenario& s) { return !servo(s).stop_at_convergence; }, 0, kServo},
+      {"controller.pose_estimator", {"controller.scheme=pbvs", "controller.pose_estimator=gauss_newton"},
+       [](const Scenario& s) { return dynamic_cast<const vservo::VisualServoLaw&>(*s.model.law).needs_pose(); }, 0, kServo},
+      {"initial.camera_to_target.translation", {"initial.camera_to_target.translation=[0, 0, 2]"},
+       [](const Scenario& s) { return feature(s, 0).target.pose0.translation() == vservo::Vec3(0, 0, 2); }, 0, kServo},
+      {"initial.camera_to_target.rotation", {"initial.camera_to_target.rotation=[0, 0, 0.5]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(feature(s, 0).target.pose0), {0, 0, 0.5}); }, 0, kServo},
       {"controller.inner.kv", {"controller.inner.kv=[1, 2, 3, 4, 5, 6]"},
        [](const Scenario& s) { return s.model.inner->kv == vservo::joints(1, 2, 3, 4, 5, 6); }, 0, kPumaVel},
       {"controller.inner.ki", {"controller.inner.ki=[6, 5, 4, 3, 2, 1]"},
@@ -811,7 +871,7 @@ TEST_CASE("every documented key reaches its Model field", "[scenario]") {
     INFO(c.key << " on " << c.base);
     CHECK(c.ok(vservo::scenario_from_text(c.base, "probe.yaml", c.sets)));
   }
-  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel}) {
+  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel, kServo}) {
     std::set<std::string> resolved;
     leaf_keys(vservo::scenario_from_text(base, "probe.yaml").resolved, "", resolved);
     for (std::string k : resolved) {

@@ -14,6 +14,8 @@ one is not, 2 on bad input.
 """
 
 import argparse
+import json
+import os
 import sys
 
 import numpy as np
@@ -64,22 +66,46 @@ def read(path, columns):
     return df
 
 
-def differences(ours, visp):
-    """{quantity: max |difference|} over the rows of the two frames (already paired)."""
+def differences(ours, visp, w_T_o=None):
+    """{quantity: max |difference|} over the rows of the two frames (already paired).
+    w_T_o: the target's world pose in our run (R, p); None: the identity."""
     r_wc = rotations(ours[["camera_tux", "camera_tuy", "camera_tuz"]].to_numpy())
     p_wc = ours[["camera_x", "camera_y", "camera_z"]].to_numpy()
-    # c_T_o = (w_T_c)^-1 with w_T_o = identity: R^T, -R^T p.
-    r_co = np.transpose(r_wc, (0, 2, 1))
-    t_co = -np.einsum("nij,nj->ni", r_co, p_wc)
+    r_wo, p_wo = w_T_o if w_T_o is not None else (np.eye(3), np.zeros(3))
+    # c_T_o = (w_T_c)^-1 w_T_o: R_wc^T R_wo, R_wc^T (p_wo - p_wc).
+    r_cw = np.transpose(r_wc, (0, 2, 1))
+    r_co = r_cw @ r_wo
+    t_co = np.einsum("nij,nj->ni", r_cw, p_wo - p_wc)
     r_visp = rotations(visp[["cmo_tux", "cmo_tuy", "cmo_tuz"]].to_numpy())
-    # r_co^T r_visp = r_wc r_visp: the identity where the rotations agree.
+    # r_co^T r_visp: the identity where the rotations agree.
     return {
         "translation (m)": np.abs(t_co - visp[["cmo_tx", "cmo_ty", "cmo_tz"]].to_numpy()).max(),
-        "rotation (rad)": angles(r_wc @ r_visp).max(),
+        "rotation (rad)": angles(np.transpose(r_co, (0, 2, 1)) @ r_visp).max(),
         "e_norm": np.abs(ours["e_norm"].to_numpy() - visp["e_norm"].to_numpy()).max(),
         "v (m/s)": np.abs(ours[TWIST[:3]].to_numpy() - visp[TWIST[:3]].to_numpy()).max(),
         "w (rad/s)": np.abs(ours[TWIST[3:]].to_numpy() - visp[TWIST[3:]].to_numpy()).max(),
     }
+
+
+def target_pose(path, ours):
+    """The target's world pose in our run, from the sidecar beside OURS.csv: the camera's pose
+    at the first row composed with parameters.initial.camera_to_target; None without one
+    (the target at the world origin)."""
+    side = os.path.splitext(path)[0] + ".json"
+    if not os.path.exists(side):
+        return None
+    try:
+        with open(side, encoding="utf-8") as f:
+            c_t_o = json.load(f)["parameters"].get("initial", {}).get("camera_to_target")
+    except (OSError, ValueError, KeyError) as e:
+        bad_input(f"{side}: {e}")
+    if not c_t_o:
+        return None
+    first = ours.sort_index().iloc[0]
+    r_wc = rotations(first[["camera_tux", "camera_tuy", "camera_tuz"]].to_numpy()[None, :].astype(float))[0]
+    p_wc = first[["camera_x", "camera_y", "camera_z"]].to_numpy().astype(float)
+    r_co = rotations(np.asarray([c_t_o.get("rotation", [0, 0, 0])], dtype=float))[0]
+    return r_wc @ r_co, p_wc + r_wc @ np.asarray(c_t_o.get("translation", [0, 0, 0]), dtype=float)
 
 
 def main(argv=None):
@@ -95,10 +121,11 @@ def main(argv=None):
     if keys.empty:
         bad_input("no common t in the two files")
     mine, theirs = ours.loc[keys], visp.loc[keys]
+    w_T_o = target_pose(a.ours, ours)
     print(f"{len(keys)} common rows, t {mine['t'].iloc[0]:g} .. {mine['t'].iloc[-1]:g} s "
           f"(ours {len(ours)} rows, ViSP {len(visp)})")
     failed = False
-    for name, d in differences(mine, theirs).items():
+    for name, d in differences(mine, theirs, w_T_o).items():
         over = not d <= a.tol  # NaN fails too
         failed |= over
         print(f"  {name:16s} max |diff| {d:.3e}{'  > tol' if over else ''}")

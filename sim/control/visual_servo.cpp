@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "sim/camera/pinhole_model.hpp"
@@ -88,6 +89,7 @@ VisualServoLaw::VisualServoLaw(std::shared_ptr<const RobotModel> nominal,
   k_ = pin->intrinsics();
   distorted_ = k_.k1 != 0.0 || k_.k2 != 0.0 || k_.k3 != 0.0 || k_.p1 != 0.0 || k_.p2 != 0.0;
   mount_ = cam.mount_nominal.frame_T_camera;
+  for (int i = 0; i < nominal_->dof(); ++i) limits_.push_back(nominal_->joint_limits(i));
   if (p_.frame < 0 || p_.frame >= static_cast<int>(nominal_->frame_names().size()))
     throw std::invalid_argument("visual_servo: no robot frame " + std::to_string(p_.frame));
   const auto& scene = vision_->scene();
@@ -343,6 +345,16 @@ void VisualServoLaw::control(const Observation& o, double, ControlMemory& mem) c
   }
   JointVec q, qd;
   measured_joints(o, q, qd);
+  // a joint past its range: the arm cannot follow the twist (where the description gives one)
+  for (int i = 0; i < o.dof(); ++i) {
+    const JointLimits& lim = limits_[static_cast<std::size_t>(i)];
+    if (q[i] < lim.lower || q[i] > lim.upper) {
+      char what[160];
+      std::snprintf(what, sizeof what, "joint %d at %.6g is outside its range [%.6g, %.6g]", i + 1, q[i],
+                    lim.lower, lim.upper);
+      throw ModelFailure(what);
+    }
+  }
   mem.e.setZero(o.dof());
   mem.edot.setZero(o.dof());
   twist_to_joints(*mem.law_data, sv.v, q, mem.qd_ref);

@@ -85,7 +85,8 @@ class VisualServoLaw final : public ControlLaw {
   // (observation: the camera's delivered image and its frame index, measured joints, t;
   //  memory: servo) => servo (on a new frame: s, s*, e, |e|, the twist, iterations, the pose
   //  estimate, converged, stop), qd_ref (every step: the held twist through J(q)^+), e = edot = 0.
-  // A feature not seen, or no pose: ModelFailure (the run stops with the reason).
+  // A feature not seen, no pose, a measured joint outside its range: ModelFailure (the run
+  // stops with the reason).
   void control(const Observation& o, double dt, ControlMemory& mem) const override;
 
   // One update from an image, exposed for tests and the benchmark:
@@ -102,6 +103,7 @@ class VisualServoLaw final : public ControlLaw {
   PinholeIntrinsics k_;       // the nominal camera's
   bool distorted_ = false;
   Pose mount_ = Pose::Identity();  // eye-in-hand: frame_T_camera; eye-to-hand: world_T_camera
+  std::vector<JointLimits> limits_;  // the nominal robot's: the law stops at a joint's range
   int rows_ = 0;
   bool needs_pose_ = false;
 };

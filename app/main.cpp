@@ -112,7 +112,7 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
     std::printf("  %-26s %12.6g px%s\n", "least margin to border", sm.min_margin,
                 sm.min_margin < 0 ? " (a point left the image)" : "");
     std::printf("  %-26s %12.6g m, %.6g rad (true camera against the goal)\n", "final pose error",
-                sm.position_error, sm.rotation_error);
+                sm.position_error(), sm.rotation_error());
   }
   std::printf("  %-26s", "");
   for (int i = 1; i <= m.dof(); ++i) std::printf("      joint %d", i);

@@ -73,8 +73,8 @@ const std::vector<ServoColumn>& servo_columns() {
       {"image_path", "px", [](const ServoMetrics& s) { return s.image_path; }},
       {"camera_path", "m", [](const ServoMetrics& s) { return s.camera_path; }},
       {"min_margin", "px", [](const ServoMetrics& s) { return s.min_margin; }},
-      {"position_error", "m", [](const ServoMetrics& s) { return s.position_error; }},
-      {"rotation_error", "rad", [](const ServoMetrics& s) { return s.rotation_error; }},
+      {"position_error", "m", [](const ServoMetrics& s) { return s.position_error(); }},
+      {"rotation_error", "rad", [](const ServoMetrics& s) { return s.rotation_error(); }},
   };
   return table;
 }

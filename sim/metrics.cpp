@@ -47,11 +47,9 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
   const bool first = !sm.enabled;
   sm.enabled = true;
   const Pose target = v.feature_frame_pose(model.servo.target, s.arm.get(), s.arm_data.get(), s.q, s.t);
-  const Pose o_T_c = target.inverse(Eigen::Isometry) * s.servo_camera;
-  const Pose o_T_cd = model.servo.goal.inverse(Eigen::Isometry);
-  const Eigen::Vector3d camera = o_T_c.translation();
-  sm.position_error = (camera - o_T_cd.translation()).norm();
-  sm.rotation_error = Eigen::AngleAxisd(o_T_cd.linear().transpose() * o_T_c.linear()).angle();
+  sm.last_pose = target.inverse(Eigen::Isometry) * s.servo_camera;
+  sm.goal = model.servo.goal;
+  const Eigen::Vector3d camera = sm.last_pose.translation();
   if (!first) sm.camera_path += (camera - sm.last_camera).norm();
   sm.last_camera = camera;
   if (first) sm.min_margin = std::numeric_limits<double>::infinity();
@@ -79,6 +77,14 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
 }
 
 }  // namespace
+
+double ServoMetrics::position_error() const {
+  return (last_pose.translation() - goal.inverse(Eigen::Isometry).translation()).norm();
+}
+
+double ServoMetrics::rotation_error() const {
+  return Eigen::AngleAxisd(goal.linear() * last_pose.linear()).angle();  // c*_R_o o_R_c = c*_R_c
+}
 
 void accumulate(Metrics& m, const Model& model, const State& s) {
   if (model.servo.camera >= 0) accumulate_servo(m.servo, model, s);

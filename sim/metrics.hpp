@@ -20,7 +20,10 @@ struct ServoMetrics {
   double min_margin = 0.0;    // px, the least distance of a point to the image border (< 0: out)
   // The true camera against the goal at the last step: |o_t_c - o_t_c*| (m) and the angle of
   // c*_R_c (rad), the pose the task was meant to reach.
-  double position_error = 0.0, rotation_error = 0.0;
+  double position_error() const;
+  double rotation_error() const;
+  Pose goal = Pose::Identity();     // c*_T_o
+  Pose last_pose = Pose::Identity(); // o_T_c at the last step
   std::vector<Eigen::Vector2d> last_px;  // the points' pixels at the last update
   Eigen::Vector3d last_camera = Eigen::Vector3d::Zero();  // m, target frame
   long frame = -1;            // the delivered frame of the last update

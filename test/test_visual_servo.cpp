@@ -74,8 +74,11 @@ TEST_CASE("kinematic IBVS: |e| shrinks by (1 - lambda dt) each period, to second
   const double k = static_cast<double>(tr.rows.size() - 1);
   const double ratio = tr.rows.back().e_norm / tr.rows.front().e_norm;
   CHECK(std::abs(ratio / std::pow(1 - lambda * dt, k) - 1) < k * 0.5 * lambda * dt * lambda * dt);
-  // The summary's count: the converged update's index, k twists commanded before it.
+  // The summary's count: the converged update's index, k twists commanded before it; the run
+  // ends at the first update below the threshold.
   CHECK(tr.result.metrics.servo.iterations == static_cast<long>(k));
+  CHECK(tr.rows[tr.rows.size() - 2].e_norm >= 1e-3);
+  CHECK(tr.result.metrics.servo.t_converged == Approx(k * dt).epsilon(1e-12));
 }
 
 // L+ e of a row of the 4-point IBVS with L at the current features, by an SVD of L written here.
@@ -177,6 +180,11 @@ TEST_CASE("PBVS: the camera's origin moves along the straight line to the goal",
   }
   CHECK(worst <= bound);
   CHECK(worst < 2e-3 * (goal - start).norm());
+  // the camera path metric: the line's length, plus at most twice the bend
+  const double path = tr.result.metrics.servo.camera_path;
+  const double line = ((w_T_o.inverse(Eigen::Isometry) * tr.rows.back().camera).translation() - start).norm();
+  CHECK(path >= line - 1e-12);
+  CHECK(path <= line + 2 * bound);
   // IBVS's camera leaves the line by centimetres
   const Trace ibvs = shipped_rows("ibvs_4points.yaml");
   double ibvs_worst = 0.0;
@@ -191,8 +199,13 @@ TEST_CASE("2.5D: every point stays in the image, the reference point's image mov
   const Trace tr = shipped_rows("ibvs25d_4points.yaml");
   REQUIRE(tr.result.metrics.servo.converged);
   CHECK(tr.result.metrics.servo.min_margin > 0.0);
+  double margin = 1e300;
   for (const Row& r : tr.rows)
-    for (const FeatureImage& f : r.image) REQUIRE(f.visible);
+    for (const FeatureImage& f : r.image) {
+      REQUIRE(f.visible);
+      margin = std::min({margin, f.value[0], 640 - f.value[0], f.value[1], 480 - f.value[1]});
+    }
+  CHECK(tr.result.metrics.servo.min_margin == margin);
   // the (x, y) rows decay as e(k) (1 - lambda dt) to first order: their direction stays that of
   // e(0), bent at most (lambda dt)^2 / 2 |e(k)| a period, lambda dt / 2 |e(0)| in all
   const Eigen::Vector2d e0 = tr.rows[0].e.head<2>().normalized();
@@ -265,6 +278,47 @@ simulation: {step: 0.04, duration: 40}
   CHECK(d.norm() > 0.05);
 }
 
+TEST_CASE("IBVS on lines and on segments: the square's edges converge at the points' rate", "[visual_servo]") {
+  const std::string scene = R"(
+robot: {type: free_body}
+cameras:
+  - {name: cam, mount: {frame: body}}
+scene:
+  - {name: p1, point: [-0.1, -0.1, 0]}
+  - {name: p2, point: [0.1, -0.1, 0]}
+  - {name: p3, point: [0.1, 0.1, 0]}
+  - {name: p4, point: [-0.1, 0.1, 0]}
+  - {name: l1, type: line, point: [0, -0.1, 0], direction: [1, 0, 0]}
+  - {name: l2, type: line, point: [0.1, 0, 0], direction: [0, 1, 0]}
+  - {name: l3, type: line, point: [0, 0.1, 0], direction: [1, 0, 0]}
+  - {name: l4, type: line, point: [-0.1, 0, 0], direction: [0, 1, 0]}
+  - {name: s1, type: segment, a: [-0.1, -0.1, 0], b: [0.1, -0.1, 0]}
+  - {name: s2, type: segment, a: [0.1, -0.1, 0], b: [0.1, 0.1, 0]}
+  - {name: s3, type: segment, a: [0.1, 0.1, 0], b: [-0.1, 0.1, 0]}
+  - {name: s4, type: segment, a: [-0.1, 0.1, 0], b: [-0.1, -0.1, 0]}
+controller:
+  type: visual_servo
+  gain: 0.5
+  goal: {translation: [0, 0, 0.75]}
+  stop: {e_norm: 1.0e-4, iterations: 2000}
+initial:
+  camera_to_target: {translation: [0.05, -0.03, 0.9], rotation: [0.1, -0.1, 0.4]}
+simulation: {step: 0.04, duration: 80}
+)";
+  const double dt = 0.04, lambda = 0.5;
+  for (const char* features : {"[{of: l1, type: line}, {of: l2, type: line}, {of: l3, type: line}, {of: l4, type: line}]",
+                               "[{of: s1, type: segment}, {of: s2, type: segment}, {of: s3, type: segment}, {of: s4, type: segment}]"}) {
+    INFO(features);
+    const Trace tr = run_rows(scenario_from_text(scene, "edges.yaml", {std::string("controller.features=") + features}).model);
+    REQUIRE_FALSE(tr.result.failed);
+    CHECK(tr.result.metrics.servo.converged);
+    CHECK(tr.result.metrics.servo.position_error() < 1e-4);
+    // the last half of the run, near the goal: the linearised loop's rate
+    for (std::size_t k = tr.rows.size() / 2; k < tr.rows.size(); ++k)
+      CHECK(std::abs(tr.rows[k].e_norm / tr.rows[k - 1].e_norm - (1 - lambda * dt)) <= lambda * dt * lambda * dt);
+  }
+}
+
 TEST_CASE("a point leaving the image stops the run with the reason", "[visual_servo]") {
   const Model m = test::model_of("vs/ibvs_4points.yaml", {"cameras.0.size=[200, 150]", "cameras.0.center=[100, 75]"});
   const Trace tr = run_rows(m);
@@ -281,7 +335,7 @@ TEST_CASE("the PUMA 560 through its dynamics: each scheme converges near the goa
     CHECK(r.metrics.servo.converged);
     // Half a pixel at 0.75 m and f = 800 px: 0.47 mm sideways, about 2 mm in depth (4 points
     // 0.2 m apart: Z^2 / (f 0.2 m) per pixel)
-    CHECK(r.metrics.servo.position_error < 3e-3);
+    CHECK(r.metrics.servo.position_error() < 3e-3);
     CHECK(r.metrics.servo.min_margin > 0.0);
   }
 }

@@ -112,7 +112,9 @@ ImagePoint project_analog(const PinholeIntrinsics& k, double near, const Eigen::
   ImagePoint ip;
   ip.depth = p.z();
   if (!(p.z() > near)) return ip;  // behind (NaN depth too)
-  ip.px = pixel_from_normalised(k, distort(k, normalised(p)));
+  // without distortion coefficients distort() is the identity to the bit: skipped
+  const bool lens = k.k1 != 0.0 || k.k2 != 0.0 || k.k3 != 0.0 || k.p1 != 0.0 || k.p2 != 0.0;
+  ip.px = pixel_from_normalised(k, lens ? distort(k, normalised(p)) : normalised(p));
   const bool inside =
       ip.px.x() >= 0.0 && ip.px.x() < k.width && ip.px.y() >= 0.0 && ip.px.y() < k.height;
   ip.visible = inside;

@@ -171,6 +171,7 @@ void VisualServoLaw::update(const CameraImage& image, double t, ServoMemory& sv)
 
   const vs::Pose3& cd = p_.cd_T_o;
   const double ks = p_.depth_scale;
+  const bool want_c = p_.interaction != InteractionAt::desired, want_d = p_.interaction != InteractionAt::current;
   const bool prev = sv.s.size() == rows_;  // the previous update's s: line angles stay continuous
   ServoVec s(rows_), sd(rows_);
   TaskMatrix Lc(rows_, 6), Ld(rows_, 6);
@@ -186,8 +187,8 @@ void VisualServoLaw::update(const CameraImage& image, double t, ServoMemory& sv)
                        : p_.depth == DepthFrom::desired ? Pd.z() : (T * P).z();
         s.segment<2>(r) = x;
         sd.segment<2>(r) = vs::point_value(Pd);
-        Lc.middleRows<2>(r) = vs::point_interaction(x.x(), x.y(), ks * Z);
-        Ld.middleRows<2>(r) = vs::point_interaction(sd[r], sd[r + 1], ks * Pd.z());
+        if (want_c) Lc.middleRows<2>(r) = vs::point_interaction(x.x(), x.y(), ks * Z);
+        if (want_d) Ld.middleRows<2>(r) = vs::point_interaction(sd[r], sd[r + 1], ks * Pd.z());
         break;
       }
       case ServoFeatureType::line: {
@@ -271,19 +272,25 @@ void VisualServoLaw::update(const CameraImage& image, double t, ServoMemory& sv)
     if (f.type == ServoFeatureType::segment) e[r + 3] = vs::angle_difference(s[r + 3], sd[r + 3]);
     r += f.rows();
   }
-  const TaskMatrix L = p_.interaction == InteractionAt::current   ? Lc
-                       : p_.interaction == InteractionAt::desired ? Ld
-                                                                  : TaskMatrix(0.5 * (Lc + Ld));
+  if (p_.interaction == InteractionAt::mean) Lc = 0.5 * (Lc + Ld);
+  const TaskMatrix& L = p_.interaction == InteractionAt::desired ? Ld : Lc;
 
   // w = L+ e: normal equations when L has 6 rows or more and is well conditioned, the
   // minimum-norm solution otherwise
   vs::Vec6 w;
   bool solved = false;
   if (rows_ >= 6) {
-    const Eigen::LLT<vs::Mat6> llt(L.transpose() * L);
+    // coefficient-wise products: at these sizes Eigen's blocked GEMM costs more than the sums
+    vs::Mat6 N;
+    N.noalias() = L.transpose().lazyProduct(L);
+    const Eigen::LLT<vs::Mat6> llt(N);
     if (llt.info() == Eigen::Success) {
       const auto d = llt.matrixLLT().diagonal();
-      if (d.minCoeff() > 1e-7 * d.maxCoeff()) w = llt.solve(L.transpose() * e), solved = true;
+      if (d.minCoeff() > 1e-7 * d.maxCoeff()) {
+        vs::Vec6 b;
+        b.noalias() = L.transpose().lazyProduct(e);
+        w = llt.solve(b), solved = true;
+      }
     }
   }
   const bool project = !p_.secondary.isZero(0.0);
@@ -326,6 +333,8 @@ void VisualServoLaw::twist_to_joints(RobotData& d, const vs::Vec6& v, const Join
     vs::Mat6 A = J * J.transpose();
     A.diagonal().array() += p_.damping * p_.damping;
     qd_ref = J.transpose() * A.ldlt().solve(xi);
+  } else if (J.cols() == 6 && J.isIdentity(0.0)) {
+    qd_ref = xi;  // a free body: its joint velocity is its twist
   } else if (J.cols() == 6) {
     const Eigen::PartialPivLU<vs::Mat6> lu(J);
     qd_ref = lu.solve(xi);

@@ -77,13 +77,25 @@ const std::vector<std::string>& FreeBody::frame_names() const {
   return names;
 }
 
-std::unique_ptr<RobotData> FreeBody::make_data() const { return std::make_unique<RobotData>(); }
+namespace {
+// The last pose computed: a step asks for the same q's pose several times (the cameras, the
+// law, the metrics), each a rotation from its vector.
+struct FreeBodyData final : RobotData {
+  JointVec q;
+  Pose T = Pose::Identity();
+};
+}  // namespace
 
-Pose FreeBody::frame_pose(RobotData&, const JointVec& q, int frame) const {
+std::unique_ptr<RobotData> FreeBody::make_data() const { return std::make_unique<FreeBodyData>(); }
+
+Pose FreeBody::frame_pose(RobotData& d, const JointVec& q, int frame) const {
   if (frame != 0) throw std::out_of_range("free_body: no frame " + std::to_string(frame));
+  auto* cache = dynamic_cast<FreeBodyData*>(&d);
+  if (cache && cache->q.size() == q.size() && cache->q == q) return cache->T;
   Pose T = Pose::Identity();
   T.linear() = rotation_from_vector(q.segment<3>(3));
   T.translation() = q.head<3>();
+  if (cache) cache->q = q, cache->T = T;
   return T;
 }
 

@@ -25,7 +25,7 @@ class FreeBody final : public RobotModel {
   JointLimits joint_limits(int) const override { return {}; }  // unlimited
   const std::vector<std::string>& frame_names() const override;  // "body"
 
-  std::unique_ptr<RobotData> make_data() const override;  // nothing to keep
+  std::unique_ptr<RobotData> make_data() const override;  // the last pose, kept
 
   // q => (R, t); frame 0 only
   Pose frame_pose(RobotData& d, const JointVec& q, int frame) const override;

@@ -48,6 +48,18 @@ Trace shipped_rows(const std::string& name, const std::vector<std::string>& sets
   return run_rows(test::model_of("vs/" + name, sets));
 }
 
+// A free-flying camera and the canonical square's four points (a world target), as YAML.
+const std::string kEyeInHandSquare = R"(
+robot: {type: free_body}
+cameras:
+  - {name: cam, mount: {frame: body}}
+scene:
+  - {name: p1, point: [-0.1, -0.1, 0]}
+  - {name: p2, point: [0.1, -0.1, 0]}
+  - {name: p3, point: [0.1, 0.1, 0]}
+  - {name: p4, point: [-0.1, 0.1, 0]}
+)";
+
 // The classical point interaction matrix, written out here (Chaumette & Hutchinson 2006, eq. 11).
 Eigen::Matrix<double, 2, 6> point_L(double x, double y, double Z) {
   Eigen::Matrix<double, 2, 6> L;
@@ -279,16 +291,7 @@ simulation: {step: 0.04, duration: 40}
 }
 
 TEST_CASE("IBVS on lines and on segments: the square's edges converge at the points' rate", "[visual_servo]") {
-  const std::string scene = R"(
-robot: {type: free_body}
-cameras:
-  - {name: cam, mount: {frame: body}}
-scene:
-  - {name: p1, point: [-0.1, -0.1, 0]}
-  - {name: p2, point: [0.1, -0.1, 0]}
-  - {name: p3, point: [0.1, 0.1, 0]}
-  - {name: p4, point: [-0.1, 0.1, 0]}
-  - {name: l1, type: line, point: [0, -0.1, 0], direction: [1, 0, 0]}
+  const std::string scene = kEyeInHandSquare + R"(  - {name: l1, type: line, point: [0, -0.1, 0], direction: [1, 0, 0]}
   - {name: l2, type: line, point: [0.1, 0, 0], direction: [0, 1, 0]}
   - {name: l3, type: line, point: [0, 0.1, 0], direction: [1, 0, 0]}
   - {name: l4, type: line, point: [-0.1, 0, 0], direction: [0, 1, 0]}
@@ -390,16 +393,7 @@ TEST_CASE("pose estimator: exact from a linear start, optimal under noise", "[vs
 }
 
 TEST_CASE("visual_servo: bad scenarios get one line naming the key", "[visual_servo]") {
-  const std::string base = R"(
-robot: {type: free_body}
-cameras:
-  - {name: cam, mount: {frame: body}}
-scene:
-  - {name: p1, point: [-0.1, -0.1, 0]}
-  - {name: p2, point: [0.1, -0.1, 0]}
-  - {name: p3, point: [0.1, 0.1, 0]}
-  - {name: p4, point: [-0.1, 0.1, 0]}
-controller:
+  const std::string base = kEyeInHandSquare + R"(controller:
   type: visual_servo
 )";
   CHECK(test::error_of(base).find("fixture.yaml:11: controller.goal: missing") != std::string::npos);

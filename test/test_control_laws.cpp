@@ -297,3 +297,32 @@ TEST_CASE("Cartesian law drives the free body to its reference as exp(-lambda t)
   CHECK(std::abs(rp / expected - 1.0) < lambda * lambda * T * dt);
   CHECK(std::abs(rw / expected - 1.0) < lambda * lambda * T * dt);
 }
+
+TEST_CASE("computed-torque inner loop: each joint's velocity error decays alone, as (1 - kv dt)^k", "[laws]") {
+  // The nominal robot is the true one: M a + b through the forward dynamics gives qdd = a
+  // exactly, so with ki = 0 each joint's error shrinks by (1 - kv dt) a semi-implicit Euler
+  // step whatever the coupling, gravity and Coriolis forces of the arm.
+  const auto robot = puma();
+  auto d = robot->make_data();
+  InnerLoop in;
+  in.type = InnerLoopType::computed_torque;
+  in.kv = JointVec::Constant(6, 20.0);
+  in.ki = JointVec::Zero(6);
+  const Limits lim;
+  const double dt = 1e-4;
+  JointVec q = kQ, qd = JointVec::Zero(6);
+  ControlMemory mem;
+  mem.qd_ref = joints(0.2, -0.1, 0.15, 0.3, -0.25, 0.4);
+  const JointVec e0 = mem.qd_ref - qd;
+  const int steps = 2000;
+  for (int k = 0; k < steps; ++k) {
+    inner_loop(in, robot.get(), d.get(), lim, dt, q, qd, mem);
+    qd += dt * robot->forward_dynamics(*d, q, qd, mem.tau);
+    q += dt * qd;
+  }
+  const double ratio = std::pow(1.0 - 20.0 * dt, steps);
+  for (int i = 0; i < 6; ++i) {
+    INFO("joint " << i + 1);
+    CHECK((mem.qd_ref[i] - qd[i]) / e0[i] == Approx(ratio).epsilon(1e-9));
+  }
+}

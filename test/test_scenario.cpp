@@ -648,6 +648,8 @@ std::vector<KeyCheck> key_checks() {
        [](const Scenario& s) { return feature(s, 0).target.pose0.translation() == vservo::Vec3(0, 0, 2); }, 0, kServo},
       {"initial.camera_to_target.rotation", {"initial.camera_to_target.rotation=[0, 0, 0.5]"},
        [](const Scenario& s) { return near_vec(rotation_vector(feature(s, 0).target.pose0), {0, 0, 0.5}); }, 0, kServo},
+      {"controller.inner.type", {"controller.inner.type=computed_torque"},
+       [](const Scenario& s) { return s.model.inner->type == vservo::InnerLoopType::computed_torque; }, 0, kPumaVel},
       {"controller.inner.kv", {"controller.inner.kv=[1, 2, 3, 4, 5, 6]"},
        [](const Scenario& s) { return s.model.inner->kv == vservo::joints(1, 2, 3, 4, 5, 6); }, 0, kPumaVel},
       {"controller.inner.ki", {"controller.inner.ki=[6, 5, 4, 3, 2, 1]"},

@@ -27,6 +27,8 @@ Controller read_pd(Reader& r, int n) {
 
 std::shared_ptr<const InnerLoop> read_inner(Reader r, int n) {
   auto in = std::make_shared<InnerLoop>();
+  in->type = r.choice("type", in->type,
+                      {{"pi", InnerLoopType::pi}, {"computed_torque", InnerLoopType::computed_torque}});
   in->kv = r.joint_vector("kv", JointVec(), n, kNonNegative);
   in->ki = r.joint_vector("ki", JointVec::Zero(n), n, kNonNegative);
   in->gravity = r.boolean("gravity", in->gravity);

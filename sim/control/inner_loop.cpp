@@ -11,6 +11,27 @@ void inner_loop(const InnerLoop& c, const RobotModel* nominal, RobotData* data, 
   const int n = static_cast<int>(q_meas.size());
   if (mem.integral.size() != n) mem.integral.setZero(n);
   mem.tau_cmd.resize(n), mem.tau.resize(n);
+  if (c.type == InnerLoopType::computed_torque) {
+    if (!nominal || !data) throw std::logic_error("inner_loop: computed torque needs the nominal robot");
+    // the PI as the acceleration each joint should have; the nominal M and b make it so
+    JointVec ev = mem.qd_ref - qd_meas, integral = mem.integral + ev * dt;
+    const JointMat M = nominal->mass_matrix(*data, q_meas);
+    const JointVec b = nominal->bias_forces(*data, q_meas, qd_meas);
+    JointVec a = c.kv.cwiseProduct(ev) + c.ki.cwiseProduct(integral);
+    JointVec tau = M * a + b;
+    if (lim.torque_enabled) {
+      // a joint beyond its limit keeps its integral (anti-windup), then the command is remade
+      bool frozen = false;
+      for (int i = 0; i < n; ++i)
+        if (std::abs(tau[i]) > lim.torque[i]) integral[i] = mem.integral[i], frozen = true;
+      if (frozen) tau = M * (c.kv.cwiseProduct(ev) + c.ki.cwiseProduct(integral)) + b;
+    }
+    mem.integral = integral;
+    mem.tau_cmd = tau;
+    for (int i = 0; i < n; ++i)
+      mem.tau[i] = lim.torque_enabled ? std::min(std::max(tau[i], -lim.torque[i]), lim.torque[i]) : tau[i];
+    return;
+  }
   JointVec g = JointVec::Zero(n);
   if (c.gravity) {
     if (!nominal || !data) throw std::logic_error("inner_loop: gravity feed-forward needs the nominal robot");

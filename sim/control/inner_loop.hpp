@@ -2,6 +2,8 @@
 // The inner joint loop of a velocity law on an arm with dynamics (docs/control-laws.md): a
 // PI on the joint-velocity error with the nominal robot's gravity fed forward,
 //   tau_cmd = g(q) + kv (qd_ref - qd) + ki integral(qd_ref - qd) dt,
+// or computed torque on the nominal robot, the same PI as an acceleration,
+//   tau_cmd = M(q) (kv (qd_ref - qd) + ki integral) + b(q, qd)      (kv 1/s, ki 1/s^2),
 // saturated at the torque limits as the PD law is.
 
 #include "sim/model.hpp"
@@ -9,10 +11,13 @@
 
 namespace vservo {
 
+enum class InnerLoopType { pi, computed_torque };
+
 struct InnerLoop {
-  JointVec kv;  // N m s/rad (revolute) or N s/m (prismatic), per joint
-  JointVec ki;  // N m/rad or N/m, per joint
-  bool gravity = true;  // feed forward the nominal robot's g(q) = bias_forces(q, 0)
+  JointVec kv;  // pi: N m s/rad (revolute) or N s/m (prismatic); computed_torque: 1/s; per joint
+  JointVec ki;  // pi: N m/rad or N/m; computed_torque: 1/s^2; per joint
+  bool gravity = true;  // pi: feed forward the nominal robot's g(q) = bias_forces(q, 0)
+  InnerLoopType type = InnerLoopType::pi;
 };
 
 // (gains, nominal robot and its data (may be null without gravity), limits, measured q, qd;

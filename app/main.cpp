@@ -114,6 +114,10 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
     std::printf("  %-26s %12.6g m, %.6g rad (true camera against the goal)\n", "final pose error",
                 sm.position_error(), sm.rotation_error());
   }
+  if (servo && m.arm->kinematic()) {  // no actuators: no joint table
+    if (!csv.empty()) std::printf("  wrote %s (%ld rows) and its .json sidecar\n", csv.c_str(), rows);
+    return;
+  }
   std::printf("  %-26s", "");
   for (int i = 1; i <= m.dof(); ++i) std::printf("      joint %d", i);
   std::printf("\n");

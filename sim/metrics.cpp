@@ -62,7 +62,9 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
   if (s.image_frame[c] == sm.frame) return;
   sm.frame = s.image_frame[c];
   const CameraImage& img = s.images[c];
-  std::size_t p = 0;
+  // per scene feature: its last pixel, NaN until it is first in front of the camera
+  if (sm.last_px.size() != img.size())
+    sm.last_px.assign(img.size(), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
   for (std::size_t i = 0; i < img.size(); ++i) {
     if (!std::holds_alternative<ScenePoint>(v.scene()[i].shape)) continue;
     const FeatureImage& fi = img[i];
@@ -70,9 +72,8 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
     const Eigen::Vector2d px(fi.value[0], fi.value[1]);
     const double margin = std::min({px.x(), cam.width() - px.x(), px.y(), cam.height() - px.y()});
     sm.min_margin = std::min(sm.min_margin, margin);
-    if (p == sm.last_px.size()) sm.last_px.push_back(px);  // the first frame
-    sm.image_path += (px - sm.last_px[p]).norm();
-    sm.last_px[p++] = px;
+    if (!std::isnan(sm.last_px[i].x())) sm.image_path += (px - sm.last_px[i]).norm();
+    sm.last_px[i] = px;
   }
 }
 

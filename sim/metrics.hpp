@@ -24,7 +24,7 @@ struct ServoMetrics {
   double rotation_error() const;
   Pose goal = Pose::Identity();     // c*_T_o
   Pose last_pose = Pose::Identity(); // o_T_c at the last step
-  std::vector<Eigen::Vector2d> last_px;  // the points' pixels at the last update
+  std::vector<Eigen::Vector2d> last_px;  // each scene feature's pixel at the last frame (NaN: not yet)
   Eigen::Vector3d last_camera = Eigen::Vector3d::Zero();  // m, target frame
   long frame = -1;            // the delivered frame of the last update
 };

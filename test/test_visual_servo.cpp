@@ -90,6 +90,13 @@ TEST_CASE("kinematic IBVS: |e| shrinks by (1 - lambda dt) each period, to second
   // ends at the first update below the threshold.
   CHECK(tr.result.metrics.servo.iterations == static_cast<long>(k));
   CHECK(tr.rows[tr.rows.size() - 2].e_norm >= 1e-3);
+  // the image path metric: the rows' pixels (a frame a row here), summed
+  double path = 0.0;
+  for (std::size_t k = 1; k < tr.rows.size(); ++k)
+    for (std::size_t i = 0; i < 4; ++i)
+      path += std::hypot(tr.rows[k].image[i].value[0] - tr.rows[k - 1].image[i].value[0],
+                         tr.rows[k].image[i].value[1] - tr.rows[k - 1].image[i].value[1]);
+  CHECK(tr.result.metrics.servo.image_path == Approx(path).epsilon(1e-12));
   CHECK(tr.result.metrics.servo.t_converged == Approx(k * dt).epsilon(1e-12));
 }
 
@@ -312,10 +319,44 @@ simulation: {step: 0.04, duration: 80}
   for (const char* features : {"[{of: l1, type: line}, {of: l2, type: line}, {of: l3, type: line}, {of: l4, type: line}]",
                                "[{of: s1, type: segment}, {of: s2, type: segment}, {of: s3, type: segment}, {of: s4, type: segment}]"}) {
     INFO(features);
-    const Trace tr = run_rows(scenario_from_text(scene, "edges.yaml", {std::string("controller.features=") + features}).model);
+    // depths from the pose: a segment's current depth is its centre's, for both ends
+    const std::vector<std::string> sets = {std::string("controller.features=") + features, "controller.depth=estimated"};
+    const Trace tr = run_rows(scenario_from_text(scene, "edges.yaml", sets).model);
     REQUIRE_FALSE(tr.result.failed);
     CHECK(tr.result.metrics.servo.converged);
     CHECK(tr.result.metrics.servo.position_error() < 1e-4);
+    // the first twist: -lambda L+ e with L by central differences of the features under camera
+    // twists at the true pose (the images are exact, so the estimate is the true pose)
+    const Model m = scenario_from_text(scene, "edges.yaml", sets).model;
+    const auto& law = dynamic_cast<const VisualServoLaw&>(*m.law);
+    const Pose c_T_o = tr.rows[0].camera.inverse(Eigen::Isometry) * m.vision->scene()[0].target.pose0;
+    const auto value = [&](const Pose& T) {
+      Eigen::Matrix<double, 16, 1> out = Eigen::Matrix<double, 16, 1>::Zero();
+      int r = 0;
+      for (const ServoFeature& f : law.params().features) {
+        const auto& shape = m.vision->scene()[static_cast<std::size_t>(f.scene)].shape;
+        if (f.type == ServoFeatureType::line) {
+          const auto& l = std::get<SceneLine>(shape);
+          out.segment<2>(r) = vs::line_value(T * l.point, T.linear() * l.direction, tr.rows[0].s[r + 1]);
+        } else {
+          const auto& g = std::get<SceneSegment>(shape);
+          out.segment<4>(r) = vs::segment_value(T * g.a, T * g.b);
+        }
+        r += f.rows();
+      }
+      return out;
+    };
+    const int rows = law.rows();
+    Eigen::MatrixXd L(rows, 6);
+    for (int j = 0; j < 6; ++j) {
+      vs::Vec6 xi = vs::Vec6::Zero();
+      xi[j] = 1e-6;
+      L.col(j) = (value(vs::se3_exp(xi).inverse(Eigen::Isometry) * c_T_o) -
+                  value(vs::se3_exp(-xi).inverse(Eigen::Isometry) * c_T_o)).head(rows) / 2e-6;
+    }
+    const Eigen::VectorXd e = tr.rows[0].e;
+    const vs::Vec6 v = -lambda * L.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(e);
+    CHECK((tr.rows[0].v - v).norm() <= 1e-6 * v.norm());
     // the last half of the run, near the goal: the linearised loop's rate
     for (std::size_t k = tr.rows.size() / 2; k < tr.rows.size(); ++k)
       CHECK(std::abs(tr.rows[k].e_norm / tr.rows[k - 1].e_norm - (1 - lambda * dt)) <= lambda * dt * lambda * dt);

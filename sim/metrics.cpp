@@ -48,7 +48,7 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
   sm.enabled = true;
   const Pose target = v.feature_frame_pose(model.servo.target, s.arm.get(), s.arm_data.get(), s.q, s.t);
   sm.last_pose = target.inverse(Eigen::Isometry) * s.servo_camera;
-  sm.goal = model.servo.goal;
+  if (first) sm.goal = model.servo.goal;
   const Eigen::Vector3d camera = sm.last_pose.translation();
   if (!first) sm.camera_path += (camera - sm.last_camera).norm();
   sm.last_camera = camera;

@@ -18,10 +18,7 @@ namespace {
 std::string read_name(Reader& r, std::set<std::string>& taken) {
   const std::string name = r.text("name", "");
   const Node* n = r.node("name");
-  const bool plain = !name.empty() && name.size() <= 64 &&
-                     std::all_of(name.begin(), name.end(), [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                     });
+  const bool plain = plain_name(name);
   if (!plain)
     cfg::fail(n ? *n : r.anchor(), r.sub("name"),
               n ? "expected a name of letters, digits and '_', up to 64, got " + cfg::quote(name)

@@ -2,6 +2,10 @@
 // The component decoders outside io/scenario.cpp, each next to the components it builds
 // (docs/scenario-schema.md lists every key).
 
+#include <algorithm>
+#include <cctype>
+#include <string>
+
 #include "io/reader.hpp"
 
 namespace vservo::decode {
@@ -9,6 +13,12 @@ namespace vservo::decode {
 // controller: the law by `type` (pd, joint_velocity, cartesian_velocity) and the inner loop
 // => m.controller, m.law, m.inner. Needs m's robot.
 void read_controller(Reader r, Model& m, const Pose* camera_to_target = nullptr);
+
+// A name that makes CSV column names: 1 to 64 letters, digits and '_'.
+inline bool plain_name(const std::string& n) {
+  return !n.empty() && n.size() <= 64 &&
+         std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
 
 // A pose as the scenarios write it: {translation: [m], rotation: [theta-u, rad]}.
 Pose read_pose(Reader r);

@@ -42,10 +42,7 @@ ServoFeature read_feature_entry(Reader& r, const FeatureVision& v, std::set<std:
   }
   f.name = r.text("name", def);
   const Node* at = r.node("name") ? r.node("name") : &r.anchor();
-  const bool plain = !f.name.empty() && f.name.size() <= 64 &&
-                     std::all_of(f.name.begin(), f.name.end(), [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                     });
+  const bool plain = plain_name(f.name);
   if (!plain) cfg::fail(*at, r.sub("name"), "expected a name of letters, digits and '_', up to 64");
   if (!names.insert(f.name).second)
     cfg::fail(*at, r.sub("name"), "the feature name " + cfg::quote(f.name) + " is taken: give each a `name`");

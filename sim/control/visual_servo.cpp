@@ -45,28 +45,33 @@ int ServoFeature::rows() const {
   return 0;
 }
 
-std::vector<std::string> ServoFeature::components() const {
-  switch (type) {
-    case ServoFeatureType::point: return {"x", "y"};
-    case ServoFeatureType::line: return {"rho", "theta"};
-    case ServoFeatureType::segment: return {"xc", "yc", "l", "alpha"};
-    case ServoFeatureType::point3d: return {"x", "y", "z"};
-    case ServoFeatureType::pose: return {"tx", "ty", "tz", "tux", "tuy", "tuz"};
-    case ServoFeatureType::hybrid: return {"x", "y", "logz", "tux", "tuy", "tuz"};
+namespace {
+// Each feature's components and their units, in row order.
+std::vector<std::pair<std::string, std::string>> component_table(ServoFeatureType t) {
+  switch (t) {
+    case ServoFeatureType::point: return {{"x", "1"}, {"y", "1"}};
+    case ServoFeatureType::line: return {{"rho", "1"}, {"theta", "rad"}};
+    case ServoFeatureType::segment: return {{"xc", "1"}, {"yc", "1"}, {"l", "1"}, {"alpha", "rad"}};
+    case ServoFeatureType::point3d: return {{"x", "m"}, {"y", "m"}, {"z", "m"}};
+    case ServoFeatureType::pose:
+      return {{"tx", "m"}, {"ty", "m"}, {"tz", "m"}, {"tux", "rad"}, {"tuy", "rad"}, {"tuz", "rad"}};
+    case ServoFeatureType::hybrid:
+      return {{"x", "1"}, {"y", "1"}, {"logz", "1"}, {"tux", "rad"}, {"tuy", "rad"}, {"tuz", "rad"}};
   }
   return {};
 }
+}  // namespace
+
+std::vector<std::string> ServoFeature::components() const {
+  std::vector<std::string> out;
+  for (const auto& c : component_table(type)) out.push_back(c.first);
+  return out;
+}
 
 std::vector<std::string> ServoFeature::units() const {
-  switch (type) {
-    case ServoFeatureType::point: return {"1", "1"};
-    case ServoFeatureType::line: return {"1", "rad"};
-    case ServoFeatureType::segment: return {"1", "1", "1", "rad"};
-    case ServoFeatureType::point3d: return {"m", "m", "m"};
-    case ServoFeatureType::pose: return {"m", "m", "m", "rad", "rad", "rad"};
-    case ServoFeatureType::hybrid: return {"1", "1", "1", "rad", "rad", "rad"};
-  }
-  return {};
+  std::vector<std::string> out;
+  for (const auto& c : component_table(type)) out.push_back(c.second);
+  return out;
 }
 
 double AdaptiveGain::operator()(double x) const {

@@ -38,7 +38,9 @@ add_library(vservo_sim
   sim/estimators/puma_lines_vision.cpp sim/estimators/puma_lines.cpp
   sim/robot/free_body.cpp
   sim/control/inner_loop.cpp sim/control/joint_velocity.cpp sim/control/cartesian_velocity.cpp
-  sim/control/visual_servo.cpp sim/vs/pose.cpp)
+  sim/control/visual_servo.cpp sim/vs/pose.cpp sim/control/twist.cpp
+  sim/skills/stereo.cpp sim/skills/skill.cpp sim/skills/point_to_point.cpp
+  sim/skills/point_to_line.cpp sim/skills/line_to_point.cpp sim/control/stereo_skill.cpp)
 add_library(vservo::sim ALIAS vservo_sim)
 # Installed, the headers keep their paths under include/vservo/ (cmake/VservoInstall.cmake).
 target_include_directories(vservo_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
@@ -68,7 +70,7 @@ add_custom_target(vservo_git_commit COMMAND ${VSERVO_GIT_COMMIT_CMD}
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
             io/trace_writer.cpp io/sidecar.cpp io/sweep.cpp io/video.cpp
             io/process.cpp io/metric_table.cpp io/robot_description.cpp
-            io/decode/control.cpp io/decode/cameras.cpp io/decode/servo.cpp ${VSERVO_GENERATED}/io/git_commit.cpp)
+            io/decode/control.cpp io/decode/cameras.cpp io/decode/servo.cpp io/decode/skills.cpp ${VSERVO_GENERATED}/io/git_commit.cpp)
 add_library(vservo::io ALIAS vservo_io)
 add_dependencies(vservo_io vservo_git_commit)
 target_include_directories(vservo_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -114,7 +114,19 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
     std::printf("  %-26s %12.6g m, %.6g rad (true camera against the goal)\n", "final pose error",
                 sm.position_error(), sm.rotation_error());
   }
-  if (servo && m.arm->kinematic()) {  // no actuators: no joint table
+  const bool skill = m.skill.enabled;
+  if (skill) {
+    const vservo::SkillMetrics& k = r.metrics.skill;
+    std::printf("  stereo skills: %s\n", vservo::skill_outcome(r).c_str());
+    std::printf("  %-26s %12.6g  (initial %.6g)\n", "|e| final", k.e_norm_final, k.e_norm_initial);
+    std::printf("  %-26s %12.6g m (largest primitive, true scene)\n", "task error", k.task_error());
+    if (k.point_to_point >= 0)
+      std::printf("  %-26s %12.6g m lateral, %.6g m in depth\n", "point-to-point error", k.lateral_error(),
+                  k.depth_error());
+    std::printf("  %-26s %12.6g (fraction of the initial task error)\n", "overshoot", k.overshoot);
+    std::printf("  %-26s %12.6g m\n", "tool path", k.tool_path);
+  }
+  if ((servo || skill) && m.arm->kinematic()) {  // no actuators: no joint table
     if (!csv.empty()) std::printf("  wrote %s (%ld rows) and its .json sidecar\n", csv.c_str(), rows);
     return;
   }
@@ -126,7 +138,7 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
     if (c.shown == Shown::never || (c.shown == Shown::torque_limited && !m.limits.torque_enabled))
       continue;
     // a visual-servo run has no joint reference: only the actuators' rows mean something
-    if (servo && c.quantity != vservo::MetricColumn::Quantity::torque && std::string_view(c.name) != "saturated_time")
+    if ((servo || skill) && c.quantity != vservo::MetricColumn::Quantity::torque && std::string_view(c.name) != "saturated_time")
       continue;
     char label[64];
     std::snprintf(label, sizeof label, c.label, m.metrics.transient);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "sim/control/stereo_skill.hpp"
 #include "sim/control/visual_servo.hpp"
 
 namespace vservo {
@@ -38,7 +39,7 @@ struct ColumnSpec {
 
 constexpr const char *kState = "state", *kReference = "reference", *kTorques = "torques",
                       *kErrors = "errors", *kImage = "image", *kSensors = "sensors",
-                      *kRobot = "robot", *kCartesian = "cartesian", *kServo = "servo";
+                      *kRobot = "robot", *kCartesian = "cartesian", *kServo = "servo", *kSkill = "skill";
 
 const ColumnSpec kColumns[] = {
     VS_COLUMN(kState, "t", "s", "time", s.t),
@@ -199,6 +200,46 @@ void add_servo_columns(const VisualServoLaw& law, std::vector<Column>& cols) {
                     camera_value, k, kServo, {}});
 }
 
+// A stereo-skill law's columns: error row k (e), true task row k, the screw, the tool's pose.
+void add_skill_columns(const StereoSkillLaw& law, std::vector<Column>& cols) {
+  const auto add = [&](std::string name, const char* unit, const char* what, double (*get)(const State&, int), int key = 0) {
+    cols.push_back({std::move(name), unit, what, get, key, kSkill, {}});
+  };
+  add("iteration", "1", "index k of the control update this row's screw comes from",
+      [](const State& s, int) { return static_cast<double>(s.servo.iteration); });
+  add("e_norm", "1", "|e|, Euclidean norm of the stacked image error (normalised image units)",
+      [](const State& s, int) { return s.servo.e_norm; });
+  int row = 0;
+  for (const SkillEntry& e : law.params().skills)
+    for (const std::string& c : e.skill->components())
+      add("e_" + e.name + "_" + c, "1",
+          c[0] == 'd' ? "signed point-line distance in camera 0 or 1 (normalised units)"
+                      : "tool minus target image coordinate, camera 0 or 1 (normalised units)",
+          [](const State& s, int k) { return k < s.servo.e.size() ? s.servo.e[k] : 0.0; }, row++);
+  static constexpr const char* kAxis[] = {"_x", "_y", "_z"};
+  for (std::size_t k = 0; k < law.params().skills.size(); ++k)
+    for (int a = 0; a < 3; ++a)
+      add("task_" + law.params().skills[k].name + kAxis[a], "m",
+          law.params().skills[k].skill->type() == skills::SkillType::point_to_point
+              ? "true task error S - P, world axes"
+              : "true task error: the point's perpendicular offset from the line, world axes",
+          [](const State& s, int i) { return i < s.task_true.size() ? s.task_true[i] : 0.0; }, 3 * static_cast<int>(k) + a);
+  static constexpr const char* kScrew[] = {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"};
+  for (int k = 0; k < 6; ++k)
+    add(kScrew[k], k < 3 ? "m/s" : "rad/s", k < 3 ? "commanded screw: velocity of the rotation centre, world axes"
+                                                  : "commanded screw: angular velocity, world axes",
+        [](const State& s, int i) { return s.servo.v[i]; }, k);
+  if (law.params().approach.enabled)
+    add("approach", "m", "the approach's estimated distance left along its axis",
+        [](const State& s, int) { return s.servo.approach; });
+  static constexpr const char* kPose[] = {"tool_x", "tool_y", "tool_z", "tool_tux", "tool_tuy", "tool_tuz"};
+  for (int k = 0; k < 6; ++k)
+    add(kPose[k], k < 3 ? "m" : "rad", k < 3 ? "tool frame's true position, world" : "tool frame's true orientation, theta-u, world",
+        [](const State& s, int i) {
+          return i < 3 ? s.tool_pose.translation()[i] : vs::theta_u(s.tool_pose.linear())[i - 3];
+        }, k);
+}
+
 }  // namespace
 
 std::vector<Column> csv_columns(const Model& m) {
@@ -214,8 +255,9 @@ std::vector<Column> csv_columns(const Model& m) {
                       c.fixed_unit ? c.fixed_unit : joint_unit(m.joint_kind(i), c.quantity),
                       c.what, c.get, i, c.group, c.name});
   }
-  if (m.vision) add_image_columns(*m.vision, m.servo.camera < 0, cols);
+  if (m.vision) add_image_columns(*m.vision, m.servo.camera < 0 && !m.skill.enabled, cols);
   if (const auto* law = dynamic_cast<const VisualServoLaw*>(m.law.get())) add_servo_columns(*law, cols);
+  if (const auto* law = dynamic_cast<const StereoSkillLaw*>(m.law.get())) add_skill_columns(*law, cols);
   return cols;
 }
 
@@ -248,7 +290,7 @@ bool glob_match(std::string_view pat, std::string_view s) {
 
 const std::vector<std::string>& column_groups() {
   static const std::vector<std::string> groups = {"all",    kState,   kReference, kTorques, kErrors,
-                                                  kImage,   kSensors, kRobot,     kCartesian, kServo};
+                                                  kImage,   kSensors, kRobot,     kCartesian, kServo, kSkill};
   return groups;
 }
 

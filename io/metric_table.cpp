@@ -79,6 +79,37 @@ const std::vector<ServoColumn>& servo_columns() {
   return table;
 }
 
+std::string skill_outcome(const RunResult& r) {
+  const SkillMetrics& s = r.metrics.skill;
+  char text[200];
+  if (s.converged)
+    std::snprintf(text, sizeof text, "converged in %ld updates (t = %g s, |e| = %.3g)", s.iterations, s.t_converged,
+                  s.e_norm_final);
+  else if (r.diverged || r.failed)
+    std::snprintf(text, sizeof text, "did not converge: stopped after %ld updates (|e| = %.3g)", s.iterations,
+                  s.e_norm_final);
+  else
+    std::snprintf(text, sizeof text, "did not converge in %ld updates (|e| = %.3g)", s.iterations, s.e_norm_final);
+  return text;
+}
+
+const std::vector<SkillColumn>& skill_columns() {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  static const std::vector<SkillColumn> table = {
+      {"converged", "1", [](const SkillMetrics& s) { return s.converged ? 1.0 : 0.0; }},
+      {"iterations", "1", [](const SkillMetrics& s) { return static_cast<double>(s.iterations); }},
+      {"converged_at", "s", [](const SkillMetrics& s) { return s.converged ? s.t_converged : kNone; }},
+      {"e_norm_initial", "1", [](const SkillMetrics& s) { return s.e_norm_initial; }},
+      {"e_norm_final", "1", [](const SkillMetrics& s) { return s.e_norm_final; }},
+      {"task_error", "m", [](const SkillMetrics& s) { return s.task_error(); }},
+      {"lateral_error", "m", [](const SkillMetrics& s) { return s.lateral_error(); }},
+      {"depth_error", "m", [](const SkillMetrics& s) { return s.depth_error(); }},
+      {"overshoot", "1", [](const SkillMetrics& s) { return s.overshoot; }},
+      {"tool_path", "m", [](const SkillMetrics& s) { return s.tool_path; }},
+  };
+  return table;
+}
+
 std::string metric_unit(const MetricColumn& c, const Model& m) {
   std::string u;
   if (c.quantity == Quantity::time) {

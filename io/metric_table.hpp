@@ -34,6 +34,16 @@ struct ServoColumn {
 };
 const std::vector<ServoColumn>& servo_columns();
 
+// A stereo-skill run's outcome in words, and its scalar metrics (metrics.skill's keys, the
+// sweep summary's columns).
+std::string skill_outcome(const RunResult& r);
+struct SkillColumn {
+  const char* name;
+  const char* unit;
+  double (*get)(const SkillMetrics&);  // NaN: none
+};
+const std::vector<SkillColumn>& skill_columns();
+
 // The units of a metric's entries for the model's joints: "rad, rad, m", "s (nan: never)".
 std::string metric_unit(const MetricColumn& c, const Model& m);
 

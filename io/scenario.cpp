@@ -565,7 +565,7 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   // `cameras` as a map: the thesis' two cameras of the SCARA; as a list: cameras with mounts
   // looking at the `scene`.
   const Node* cams = top.node("cameras");
-  const bool listed = cams && cams->kind == Kind::sequence;
+  const bool listed = (cams && cams->kind == Kind::sequence) || top.has("stereo_rig");
   if (scara && !listed) {
     sc.model.cameras = read_cameras(top.section("cameras"), render);
   } else {
@@ -601,6 +601,9 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   }
   sc.model.sim.q0 = initial.q0;
   read_controller(top.section("controller"), sc.model, camera_to_target ? &*camera_to_target : nullptr);
+  if (sc.model.skill.enabled && top.has("trajectory"))
+    cfg::fail(*top.node("trajectory"), "trajectory",
+              "a stereo_skill law's goal is its skills' constraints, not a trajectory");
   if (sc.model.servo.camera >= 0 && top.has("trajectory"))
     cfg::fail(*top.node("trajectory"), "trajectory",
               "a visual_servo law's goal is controller.goal (the desired camera-to-target pose), not a trajectory");

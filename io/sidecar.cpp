@@ -28,7 +28,25 @@ nlohmann::json servo_json(const ServoMetrics& s) {
   return j;
 }
 
-nlohmann::json metrics_json(const RunResult& r) {
+nlohmann::json skill_json(const RunResult& r, const SkillTask& task) {
+  const SkillMetrics& s = r.metrics.skill;
+  nlohmann::json j = nlohmann::json::object();
+  for (const SkillColumn& c : skill_columns()) {
+    const double v = c.get(s);
+    j[c.name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  }
+  j["converged"] = s.converged;
+  j["iterations"] = s.iterations;
+  nlohmann::json per = nlohmann::json::object();
+  for (std::size_t k = 0; k < task.names.size(); ++k) {
+    const int i = 3 * static_cast<int>(k);
+    if (i + 3 <= s.task_final.size()) per[task.names[k]] = s.task_final.segment<3>(i).norm();
+  }
+  j["task_errors"] = per;
+  return j;
+}
+
+nlohmann::json metrics_json(const RunResult& r, const SkillTask* skill) {
   const Metrics& m = r.metrics;
   nlohmann::json j = {
       {"steps", r.steps},
@@ -41,6 +59,7 @@ nlohmann::json metrics_json(const RunResult& r) {
   };
   for (const MetricColumn& c : metric_columns()) j[c.name] = arr(c.get(r));
   if (m.servo.enabled) j["servo"] = servo_json(m.servo);
+  if (skill && skill->enabled) j["skill"] = skill_json(r, *skill);
   return j;
 }
 
@@ -58,7 +77,7 @@ nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::s
       {"seed", sc.model.seed},
       {"csv", csv_path},
       {"rows", rows},
-      {"metrics", metrics_json(r)},
+      {"metrics", metrics_json(r, &sc.model.skill)},
       {"columns", cols},
       {"parameters", sc.resolved},
   };

@@ -172,7 +172,7 @@ std::string csv_line(const std::vector<std::string>& fields) {
   return s;
 }
 
-std::string summary_row(const SweepRun& run, const RunResult& r, bool servo) {
+std::string summary_row(const SweepRun& run, const RunResult& r, bool servo, bool skill) {
   std::vector<std::string> f;
   f.push_back(std::to_string(run.index));
   for (const auto& v : run.values) f.push_back(v);
@@ -187,6 +187,11 @@ std::string summary_row(const SweepRun& run, const RunResult& r, bool servo) {
   if (servo)
     for (const ServoColumn& c : servo_columns()) {
       const double v = c.get(r.metrics.servo);
+      f.push_back(std::isfinite(v) ? number_text(v) : "nan");
+    }
+  if (skill)
+    for (const SkillColumn& c : skill_columns()) {
+      const double v = c.get(r.metrics.skill);
       f.push_back(std::isfinite(v) ? number_text(v) : "nan");
     }
   return csv_line(f);
@@ -459,6 +464,7 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
   base_seed_ = base.model.seed;
   dof_ = base.model.dof();
   servo_ = base.model.servo.camera >= 0;
+  skill_ = base.model.skill.enabled;
   base_parameters_ = base.resolved;
   for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
     const SweepAxis& a = spec_.axes[i];
@@ -540,6 +546,8 @@ std::vector<std::string> Sweep::header() const {
   h.push_back("steps");
   if (servo_)
     for (const ServoColumn& c : servo_columns()) h.push_back(c.name);
+  if (skill_)
+    for (const SkillColumn& c : skill_columns()) h.push_back(c.name);
   return h;
 }
 
@@ -623,7 +631,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
           r = vservo::run(sc.model, sc.output.log_every, nullptr);
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-        const std::string line = summary_row(run, r, sweep.servo());
+        const std::string line = summary_row(run, r, sweep.servo(), sweep.skill());
         std::string tline = std::to_string(run.index) + ",";
         append_number(tline, wall);
         tline += '\n';

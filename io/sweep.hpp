@@ -80,6 +80,7 @@ class Sweep {
   // The summary header, and the row of one finished run.
   std::vector<std::string> header() const;
   bool servo() const { return servo_; }
+  bool skill() const { return skill_; }
   // The axes' groups (a plain axis alone, zipped axes together): the first axis of each.
   const std::vector<std::size_t>& groups() const { return groups_; }
 
@@ -89,6 +90,7 @@ class Sweep {
   std::uint64_t base_seed_ = 0;
   int dof_ = 0;  // the base scenario's joints: the summary's metric columns per joint
   bool servo_ = false;  // a visual-servo law: the summary has the servo metrics' columns too
+  bool skill_ = false;  // a stereo-skill law: the summary has the skill metrics' columns too
   nlohmann::json base_parameters_;
   std::vector<SweepRun> runs_;
   std::vector<std::size_t> groups_;

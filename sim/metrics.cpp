@@ -77,7 +77,49 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
   }
 }
 
+// (servo memory: the law's updates; true task errors, tool pose) => skill
+void accumulate_skill(SkillMetrics& k, const Model& model, const State& s) {
+  const ServoMemory& sv = s.servo;
+  const bool first = !k.enabled;
+  k.enabled = true;
+  if (first) {
+    k.task_initial = s.task_true;
+    k.depth_axis = model.skill.depth_axis;
+    for (std::size_t i = 0; i < model.skill.skills.size() && k.point_to_point < 0; ++i)
+      if (model.skill.skills[i]->type() == skills::SkillType::point_to_point) k.point_to_point = static_cast<int>(i);
+  }
+  k.task_final = s.task_true;
+  const double e0 = k.task_initial.squaredNorm();
+  if (e0 > 0.0) k.overshoot = std::max(k.overshoot, -s.task_true.dot(k.task_initial) / e0);
+  const Vec3 tool = s.tool_pose.translation();
+  if (!first) k.tool_path += (tool - k.last_tool).norm();
+  k.last_tool = tool;
+  if (sv.iteration != k.iterations) {
+    if (sv.iteration == 0) k.e_norm_initial = sv.e_norm;
+    k.e_norm_final = sv.e_norm;
+    k.iterations = sv.iteration;
+    if (sv.converged && !k.converged) k.converged = true, k.t_converged = s.t;
+  }
+}
+
 }  // namespace
+
+double SkillMetrics::task_error() const {
+  double worst = 0.0;
+  for (int i = 0; i + 3 <= task_final.size(); i += 3) worst = std::max(worst, task_final.segment<3>(i).norm());
+  return worst;
+}
+
+double SkillMetrics::depth_error() const {
+  if (point_to_point < 0) return std::numeric_limits<double>::quiet_NaN();
+  return std::abs(task_final.segment<3>(3 * point_to_point).dot(depth_axis));
+}
+
+double SkillMetrics::lateral_error() const {
+  if (point_to_point < 0) return std::numeric_limits<double>::quiet_NaN();
+  const Vec3 e = task_final.segment<3>(3 * point_to_point);
+  return (e - e.dot(depth_axis) * depth_axis).norm();
+}
 
 double ServoMetrics::position_error() const {
   return (last_pose.translation() - goal.inverse(Eigen::Isometry).translation()).norm();
@@ -89,6 +131,7 @@ double ServoMetrics::rotation_error() const {
 
 void accumulate(Metrics& m, const Model& model, const State& s) {
   if (model.servo.camera >= 0) accumulate_servo(m.servo, model, s);
+  if (model.skill.enabled) accumulate_skill(m.skill, model, s);
   ++m.samples;
   m.dt = model.sim.dt;
   m.t_last = s.t;

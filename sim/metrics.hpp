@@ -29,6 +29,30 @@ struct ServoMetrics {
   long frame = -1;            // the delivered frame of the last update
 };
 
+// A stereo-skill run's outcome (docs/stereo-skills.md#metrics), from the true scene: each
+// primitive's task error (the kinematic constraint it enforces, m), the tool's path.
+struct SkillMetrics {
+  bool enabled = false;
+  long iterations = -1;        // index k of the last control update
+  bool converged = false;
+  double t_converged = -1.0;   // s; -1: not converged
+  double e_norm_initial = 0.0, e_norm_final = 0.0;  // |e| at the first and last update
+  ServoVec task_initial, task_final;  // the stacked true task errors, m (3 rows per primitive)
+  // max over the run of -E(t).E(0) / |E(0)|^2: how far past the goal the task error swings,
+  // along where it started, as a fraction of the start (0: never past; underdamping above)
+  double overshoot = 0.0;
+  double tool_path = 0.0;      // m, the tool frame's origin
+  Vec3 last_tool = Vec3::Zero();
+  Vec3 depth_axis = Vec3::UnitZ();  // the model's SkillTask::depth_axis
+  int point_to_point = -1;     // the first point_to_point primitive; -1: none
+  // The largest |task error| of a primitive at the last step (m), and a point_to_point's split
+  // into the part along the depth axis and the rest.
+  double task_error() const;
+  // (NaN without a point_to_point primitive)
+  double depth_error() const;
+  double lateral_error() const;
+};
+
 struct Metrics {
   long samples = 0;
   double dt = 0.0;                        // s, the step
@@ -47,6 +71,7 @@ struct Metrics {
   double t_switch = -1.0;                 // s, when recovery started; -1: never
   bool reached_after = false;             // a sample at t >= transient (else the *_after are none)
   ServoMetrics servo;
+  SkillMetrics skill;
 
   explicit Metrics(int n = kScaraJoints);
   int dof() const { return static_cast<int>(max_abs_e.size()); }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/robot/robot.hpp"
+#include "sim/skills/skill.hpp"
 #include "sim/types.hpp"
 
 namespace vservo {
@@ -241,6 +242,18 @@ struct ServoTask {
   Pose goal = Pose::Identity();  // c*_T_o, the desired camera-to-target pose
 };
 
+// A stereo-skill law's task (sim/control/stereo_skill.hpp), for the trace and the metrics: its
+// primitives (their true task errors from the true scene), the tool's frame, the direction
+// depth is counted along.
+struct SkillTask {
+  bool enabled = false;
+  std::vector<std::string> names;  // per primitive: the trace's task_NAME_*
+  std::vector<std::shared_ptr<const skills::Skill>> skills;
+  int frame = -1;                  // the robot frame carrying the tool
+  Vec3 depth_axis = Vec3::UnitZ(); // unit, world: the mean of the true cameras' optical axes
+  int cameras[2] = {0, 1};
+};
+
 struct PixelMeasurement;  // sim/camera.hpp
 class JointVision;        // sim/measure/joint_vision.hpp
 class ControlLaw;         // sim/control/law.hpp
@@ -267,6 +280,8 @@ struct Model {
   // A visual-servo law's camera, target and goal, for the trace and the servo metrics;
   // camera -1: no visual-servo law.
   ServoTask servo;
+  // A stereo-skill law's primitives, for the trace and the skill metrics; enabled false: none.
+  SkillTask skill;
   // The joint loop that tracks a velocity law's qd_ref on an arm with dynamics.
   std::shared_ptr<const InnerLoop> inner;
   Trajectory trajectory = Traj1{};

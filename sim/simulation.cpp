@@ -80,6 +80,21 @@ ImagePoints delivered_image(const Model& m, State& s) {
   return img;
 }
 
+// (true robot, scene) => the stereo skills' true task errors and the tool's pose
+void measure_skill_task(const Model& m, State& s) {
+  const FeatureVision& v = *m.vision;
+  const auto& scene = v.scene();
+  thread_local std::vector<Vec3> world;
+  world.assign(scene.size(), Vec3::Zero());
+  for (std::size_t i = 0; i < scene.size(); ++i)
+    if (const auto* p = std::get_if<ScenePoint>(&scene[i].shape))
+      world[i] = v.feature_frame_pose(static_cast<int>(i), s.arm.get(), s.arm_data.get(), s.q, s.t) * p->p;
+  s.task_true.resize(3 * static_cast<int>(m.skill.skills.size()));
+  for (std::size_t k = 0; k < m.skill.skills.size(); ++k)
+    s.task_true.segment<3>(3 * static_cast<int>(k)) = m.skill.skills[k]->task_error(world);
+  s.tool_pose = s.arm->frame_pose(*s.arm_data, s.q, m.skill.frame);
+}
+
 // Each listed camera: a frame captured of the true robot and scene when one is due, the frame
 // `latency` frames old delivered; the desired image from the nominal robot at q_des.
 void measure_listed_cameras(const Model& m, State& s) {
@@ -96,9 +111,10 @@ void measure_listed_cameras(const Model& m, State& s) {
     }
     s.images[c] = ring.delivered(timing.latency, s.image_frame[c]);
     // a visual-servo law's goal is its s*, not an image of a joint reference
-    if (m.servo.camera < 0) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
+    if (m.servo.camera < 0 && !m.skill.enabled) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
   }
   if (m.servo.camera >= 0) s.servo_camera = v.camera_pose(m.servo.camera, s.arm.get(), s.arm_data.get(), s.q, true);
+  if (m.skill.enabled) measure_skill_task(m, s);
 }
 
 }  // namespace

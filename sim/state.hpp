@@ -46,6 +46,29 @@ using PerJoint = std::array<T, kMaxJoints>;
 // control update and the twist it commands. Rows in the features' own units (normalised image
 // coordinates, m, rad).
 inline constexpr int kMaxTaskRows = 32;
+
+// Twists in flight: one computed at time t acts from t + delay (a law's transport delay), the
+// last one due acting until the next is.
+struct TwistQueue {
+  using Twist = Eigen::Matrix<double, 6, 1>;
+  static constexpr int kCapacity = 256;
+  std::array<double, kCapacity> due{};  // s
+  std::array<Twist, kCapacity> twist{};
+  int head = 0, count = 0;
+  Twist applied = Twist::Zero();  // the twist acting now
+  bool full() const { return count == kCapacity; }
+  void push(double t_due, const Twist& v) {
+    const int i = (head + count) % kCapacity;
+    due[static_cast<std::size_t>(i)] = t_due, twist[static_cast<std::size_t>(i)] = v, ++count;
+  }
+  // (t) => applied: the newest twist due by t (slack: k dt and the due time may differ in the last bit)
+  void advance(double t, double slack) {
+    while (count > 0 && due[static_cast<std::size_t>(head)] <= t + slack) {
+      applied = twist[static_cast<std::size_t>(head)];
+      head = (head + 1) % kCapacity, --count;
+    }
+  }
+};
 using ServoVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTaskRows, 1>;
 struct ServoMemory {
   ServoVec s, s_des, e;      // features, desired features, e = s - s* (angles wrapped)
@@ -60,6 +83,8 @@ struct ServoMemory {
   bool stop = false;        // the run ends after this step: converged or out of iterations
   Eigen::Isometry3d estimate = Eigen::Isometry3d::Identity();  // c_T_o, the pose estimator's
   bool has_estimate = false;
+  TwistQueue delayed;       // stereo skills: the commanded screws in flight
+  double approach = 0.0;    // stereo skills: the approach's estimated distance left, m
 };
 
 // What the control law keeps between steps and what it commands: the only part of the state
@@ -118,6 +143,8 @@ struct State : Observation, ControlMemory {  // Joint-indexed vectors have the r
   ImagePoints img_des;      // digital coordinates of the desired pose, px (measure)
   std::vector<FrameRing<CameraImage>> camera_frames;  // each listed camera's frames (measure)
   Pose servo_camera = Pose::Identity();  // the servo camera's true world pose     (measure)
+  ServoVec task_true;  // stereo skills: each primitive's true task error, 3 rows each, m (measure)
+  Pose tool_pose = Pose::Identity();  // stereo skills: the tool frame's true world pose    (measure)
   Rng rng_camera;                  // the listed cameras' image noise                   (measure)
   std::shared_ptr<RobotData> nominal_data;  // the nominal arm's scratch (desired images, inner loop)
 

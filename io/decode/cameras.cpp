@@ -7,7 +7,9 @@
 #include <Eigen/Geometry>
 
 #include "sim/camera/orthographic.hpp"
+#include "sim/camera/pinhole.hpp"
 #include "sim/camera/pinhole_model.hpp"
+#include "sim/random.hpp"
 #include "sim/vision/feature_vision.hpp"
 
 namespace vservo::decode {
@@ -134,6 +136,124 @@ SceneFeature read_feature(Reader& r, const Model& m, std::set<std::string>& name
   return f;
 }
 
+// A rotation about the camera's y axis: + turns its optical axis toward its +x (the left
+// camera's inward turn).
+Pose turn_y(double a) {
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return p;
+}
+
+// stereo_rig: two pinhole cameras built from the rig's geometry (Hager 1997's by default),
+// with the true rig's calibration errors by parameter (docs/cameras.md#the-stereo-rig-section).
+std::vector<CameraSpec> read_stereo_rig(Reader r, const Model& m, std::set<std::string>& names) {
+  std::array<std::string, 2> name{"left", "right"};
+  if (const Node* n = r.node("names")) {
+    if (n->kind != Kind::sequence || n->seq.size() != 2 || n->seq[0].kind != Kind::scalar || n->seq[1].kind != Kind::scalar)
+      cfg::fail(*n, r.sub("names"), "expected the two cameras' names [left, right], got " + show(*n));
+    for (int i = 0; i < 2; ++i) {
+      name[static_cast<std::size_t>(i)] = n->seq[static_cast<std::size_t>(i)].scalar;
+      if (!plain_name(name[static_cast<std::size_t>(i)]))
+        cfg::fail(n->seq[static_cast<std::size_t>(i)], r.sub("names"), "expected a name of letters, digits and '_', up to 64");
+      if (!names.insert(name[static_cast<std::size_t>(i)]).second)
+        cfg::fail(n->seq[static_cast<std::size_t>(i)], r.sub("names"), "the name " + cfg::quote(name[static_cast<std::size_t>(i)]) + " is taken");
+    }
+    r.record("names", nlohmann::json::array({name[0], name[1]}));
+  } else {
+    for (const std::string& s : name)
+      if (!names.insert(s).second) cfg::fail(r.anchor(), r.sub("names"), "the name " + cfg::quote(s) + " is taken");
+    r.record("names", nlohmann::json::array({name[0], name[1]}));
+  }
+  PinholeIntrinsics k;
+  const auto size = r.integers<2>("size", {long{k.width}, long{k.height}}, 1, 1 << 16);
+  k.width = static_cast<int>(size[0]), k.height = static_cast<int>(size[1]);
+  const Vec2 f = r.vector<2>("focal_length", Vec2(1250.0, 1250.0), kPositive);
+  k.fx = f[0], k.fy = f[1];
+  const Vec2 ctr = r.vector<2>("center", Vec2(0.5 * k.width, 0.5 * k.height), kImageCentre);
+  k.cx = ctr[0], k.cy = ctr[1];
+  const double near = r.number("near", 1e-3, kPositive);
+  const double baseline = r.number("baseline", 0.30, kPositive);
+  const double distance = r.number("distance", 0.80, kPositive);
+  const double vergence = r.number("vergence", fixation_vergence(baseline, distance), Range{-1.5, 1.5});
+  const Vec3 fixation = r.vector<3>("fixation", Vec3::Zero());
+  const Vec3 dir = r.vector<3>("direction", Vec3::UnitX());
+  const Vec3 up = r.vector<3>("up", Vec3::UnitZ());
+  const Vec3 z = -dir.normalized();
+  const Vec3 y_raw = -(up - up.dot(z) * z);
+  if (!(dir.norm() > 0.0) || !(y_raw.norm() > 1e-9 * up.norm()))
+    cfg::fail(r.node("up") ? *r.node("up") : r.anchor(), r.sub("up"), "expected `up` and `direction` non-zero and not parallel");
+  const Vec3 y = y_raw.normalized();
+  Pose world_T_target = Pose::Identity();
+  world_T_target.linear() << y.cross(z), y, z;
+  world_T_target.translation() = fixation;
+  const StereoRig rig = stereo_rig(baseline, vergence, distance, k, world_T_target);
+
+  CameraSpec base;
+  base.nominal = std::make_shared<PinholeModel>(k, near);
+  base.timing = read_timing(r, base.timing);
+  base.digitise = r.boolean("digitise", base.digitise);
+  base.rounding = r.choice("rounding", base.rounding, kRounding);
+  {
+    Reader nz = r.section("noise");
+    base.noise_sigma = nz.number("sigma", 0.0, kNonNegative);
+    base.noise_max = nz.number("max", 3.0 * base.noise_sigma, kNonNegative);
+    nz.finish();
+  }
+  std::array<CameraSpec, 2> cam{base, base};
+  cam[0].name = name[0], cam[1].name = name[1];
+  cam[0].mount_nominal.frame_T_camera = rig.left.world_T_camera;
+  cam[1].mount_nominal.frame_T_camera = rig.right.world_T_camera;
+  // The true rig: the nominal one with the errors below, each in the nominal camera's frame.
+  std::array<Pose, 2> off{Pose::Identity(), Pose::Identity()};
+  std::vector<ParameterOffset> intr;
+  {
+    Reader e = r.section("error");
+    const double left = e.number("left_rotation", 0.0, Range{-1.5, 1.5});
+    const double right = e.number("right_rotation", 0.0, Range{-1.5, 1.5});
+    const double verg = e.number("vergence", 0.0, Range{-1.5, 1.5});
+    const double db = e.number("baseline", 0.0, Range{-baseline, 10.0});
+    off[0] = turn_y(left + verg), off[1] = turn_y(-(right + verg));
+    const double df = e.number("focal_length", 0.0, kAny);
+    const Vec2 dc = e.vector<2>("center", Vec2::Zero());
+    if (df != 0.0) intr.push_back({"fx", df}), intr.push_back({"fy", df});
+    if (dc[0] != 0.0) intr.push_back({"cx", dc[0]});
+    if (dc[1] != 0.0) intr.push_back({"cy", dc[1]});
+    // the right camera moved along the nominal baseline, away from the left (db < 0: toward)
+    const Vec3 b = (rig.right.world_T_camera.translation() - rig.left.world_T_camera.translation()).normalized();
+    Pose shift = Pose::Identity();
+    shift.translation() = rig.right.world_T_camera.linear().transpose() * (db * b);
+    off[1] = shift * off[1];
+    for (int i = 0; i < 2; ++i) off[static_cast<std::size_t>(i)] = off[static_cast<std::size_t>(i)] *
+                                                                    read_pose(e.section(i == 0 ? "left" : "right"));
+    Reader rnd = e.section("random");
+    const double sr = rnd.number("rotation", 0.0, kNonNegative), st = rnd.number("translation", 0.0, kNonNegative);
+    rnd.finish();
+    e.finish();
+    // per camera, left then right: a rotation vector and a translation, each axis normal,
+    // clipped at 3 sigma, from the scenario's seed (its calibration stream)
+    Rng rng(m.seed, Stream::calibration);
+    if (sr > 0.0 || st > 0.0)
+      for (int i = 0; i < 2; ++i) {
+        Vec3 w, t;
+        for (int a = 0; a < 3; ++a) w[a] = rng.clipped_normal(sr, 3.0 * sr);
+        for (int a = 0; a < 3; ++a) t[a] = rng.clipped_normal(st, 3.0 * st);
+        Pose d = Pose::Identity();
+        d.translation() = t;
+        if (w.norm() > 0.0) d.linear() = Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
+        off[static_cast<std::size_t>(i)] = off[static_cast<std::size_t>(i)] * d;
+      }
+  }
+  for (int i = 0; i < 2; ++i) {
+    CameraSpec& c = cam[static_cast<std::size_t>(i)];
+    c.actual = intr.empty() ? c.nominal : c.nominal->with_offsets(intr);
+    c.mount_actual = c.mount_nominal;
+    c.mount_actual.frame_T_camera = c.mount_nominal.frame_T_camera * off[static_cast<std::size_t>(i)];
+  }
+  r.finish();
+  (void)m;
+  return {cam[0], cam[1]};
+}
+
 }  // namespace
 
 Pose read_pose(Reader r) {
@@ -149,19 +269,21 @@ Pose read_pose(Reader r) {
 void read_camera_list(Reader& top, Model& m) {
   const Node* cams = top.node("cameras");
   const Node* scene = top.node("scene");
-  if (!m.arm) cfg::fail(*cams, "cameras", "a list of cameras needs a general robot (robot.type urdf, dh or free_body)");
+  const Node& cams_at = cams ? *cams : *top.node("stereo_rig");
+  if (!m.arm) cfg::fail(cams_at, "cameras", "a list of cameras needs a general robot (robot.type urdf, dh or free_body)");
   std::vector<CameraSpec> cameras;
   std::set<std::string> names;
+  if (top.has("stereo_rig")) cameras = read_stereo_rig(top.section("stereo_rig"), m, names);
   for (Reader& c : top.items("cameras")) cameras.push_back(read_camera(c, m, names));
   std::vector<SceneFeature> features;
   std::set<std::string> feature_names;
   for (Reader& f : top.items("scene")) features.push_back(read_feature(f, m, feature_names));
-  if (cameras.empty()) cfg::fail(*cams, "cameras", "expected at least one camera");
+  if (cameras.empty()) cfg::fail(cams_at, "cameras", "expected at least one camera");
   if (features.empty())
-    cfg::fail(scene ? *scene : *cams, "scene", "missing: the features the cameras see (a list)");
+    cfg::fail(scene ? *scene : cams_at, "scene", "missing: the features the cameras see (a list)");
   // The CSV packs camera and feature indices into a column's key (io/csv_writer.cpp).
   constexpr std::size_t kMaxCameras = 64, kMaxFeatures = 4096;
-  if (cameras.size() > kMaxCameras) cfg::fail(*cams, "cameras", "more than 64 cameras");
+  if (cameras.size() > kMaxCameras) cfg::fail(cams_at, "cameras", "more than 64 cameras");
   if (features.size() > kMaxFeatures) cfg::fail(*scene, "scene", "more than 4096 features");
   // Column names CAMERA_FEATURE_*: two pairs must not spell the same one (a_b + c, a + b_c).
   std::set<std::string> stems;
@@ -174,7 +296,7 @@ void read_camera_list(Reader& top, Model& m) {
   try {
     m.vision = std::make_shared<FeatureVision>(std::move(cameras), std::move(features));
   } catch (const std::exception& e) {
-    cfg::fail(*cams, "cameras", e.what());
+    cfg::fail(cams_at, "cameras", e.what());
   }
 }
 

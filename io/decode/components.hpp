@@ -29,6 +29,10 @@ Pose read_pose(Reader r);
 // t = 0, the target's features given relative to it => m.vision.
 void read_visual_servo(Reader& r, Model& m, const Pose* camera_to_target);
 
+// controller.type stereo_skill => m.law (a StereoSkillLaw), m.skill. Needs m's robot and
+// listed cameras.
+void read_stereo_skill(Reader& r, Model& m);
+
 // cameras (a list) and scene => m.vision. Needs m's robot (mounts and marks on its frames).
 void read_camera_list(Reader& top, Model& m);
 

@@ -3,6 +3,7 @@
 //   joint_velocity      qd_ref = qd_des + gain (q_des - q), tracked by the inner loop
 //   cartesian_velocity  a frame's pose or position error through the nominal Jacobian
 //   visual_servo        IBVS, PBVS, 2.5D on a listed camera's images (io/decode/servo.cpp)
+//   stereo_skill        Hager's positioning skills on two fixed cameras (io/decode/skills.cpp)
 #include "io/decode/components.hpp"
 
 #include "sim/control/cartesian_velocity.hpp"
@@ -39,13 +40,14 @@ std::shared_ptr<const InnerLoop> read_inner(Reader r, int n) {
 }  // namespace
 
 void read_controller(Reader r, Model& m, const Pose* camera_to_target) {
-  enum class Type { pd, joint_velocity, cartesian_velocity, visual_servo };
+  enum class Type { pd, joint_velocity, cartesian_velocity, visual_servo, stereo_skill };
   const Node* type_node = r.node("type");
   const Type type = r.choice("type", Type::pd,
                              {{"pd", Type::pd},
                               {"joint_velocity", Type::joint_velocity},
                               {"cartesian_velocity", Type::cartesian_velocity},
-                              {"visual_servo", Type::visual_servo}});
+                              {"visual_servo", Type::visual_servo},
+                              {"stereo_skill", Type::stereo_skill}});
   const int n = m.dof();
   const bool kinematic = m.arm && m.arm->kinematic();
   const Node& at = type_node ? *type_node : r.anchor();
@@ -69,6 +71,8 @@ void read_controller(Reader r, Model& m, const Pose* camera_to_target) {
     cfg::fail(at, r.sub("type"), "initial.camera_to_target places a visual_servo law's target: this law has none");
   if (type == Type::visual_servo) {
     read_visual_servo(r, m, camera_to_target);
+  } else if (type == Type::stereo_skill) {
+    read_stereo_skill(r, m);
   } else if (type == Type::joint_velocity) {
     const bool feedforward = r.boolean("feedforward", true);
     JointVelocityParams p;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sim/camera/pinhole_model.hpp"
+#include "sim/control/twist.hpp"
 
 namespace vservo {
 
@@ -333,20 +334,7 @@ void VisualServoLaw::twist_to_joints(RobotData& d, const vs::Vec6& v, const Join
   xi.tail<3>() = sign * (T_wc.linear() * v.tail<3>());
   xi.head<3>() = sign * (T_wc.linear() * v.head<3>()) +
                  xi.tail<3>().cross(T_wf.translation() - T_wc.translation());
-  const FrameJacobian J = nominal_->frame_jacobian(d, q, p_.frame);
-  if (p_.damping > 0.0) {
-    vs::Mat6 A = J * J.transpose();
-    A.diagonal().array() += p_.damping * p_.damping;
-    qd_ref = J.transpose() * A.ldlt().solve(xi);
-  } else if (J.cols() == 6 && J.isIdentity(0.0)) {
-    qd_ref = xi;  // a free body: its joint velocity is its twist
-  } else if (J.cols() == 6) {
-    const Eigen::PartialPivLU<vs::Mat6> lu(J);
-    qd_ref = lu.solve(xi);
-  } else {
-    const Eigen::CompleteOrthogonalDecomposition<FrameJacobian> cod(J);
-    qd_ref = cod.solve(xi);
-  }
+  frame_twist_to_joints(*nominal_, d, p_.frame, xi, q, p_.damping, qd_ref);
 }
 
 void VisualServoLaw::control(const Observation& o, double, ControlMemory& mem) const {

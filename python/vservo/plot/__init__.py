@@ -25,6 +25,9 @@ CSV the CLI wrote (its JSON sidecar beside it); several runs are a list of them.
     vs_study(summary, x, metrics=("position_error", "converged_at"), group="controller.scheme")
                                  a sweep of visual servos: each metric against the swept key, one
                                  line per scheme (mean over the seeds, min-max band)
+    hager.figure(map, region)    Hager 1997 IV-D (vservo.analysis.hager): min Re eig M over the
+                                 vergence and baseline errors, the stable set of a rig; the
+                                 panels alone: hager.eigen_map(ax, map), hager.stable_region(ax, ...)
     save(fig, path)              write a figure, or figures with save_all([(fig, path), ...])
     options                      dpi, decimation (buckets, path_points), layout, font sizes
 
@@ -33,6 +36,7 @@ maximum, so a one-step spike stays visible); options.buckets = None draws every 
 """
 import os
 
+from . import hager  # noqa: F401
 from ._common import Figure, InputError, OutputError, Run, options, save_all  # noqa: F401
 from .servo import error_norm, image_features, image_plane, overlay  # noqa: F401
 from .sweep import (Summary, sweep_figure, sweep_heatmap, sweep_histogram,  # noqa: F401

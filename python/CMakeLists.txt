@@ -16,19 +16,21 @@ pybind11_add_module(_vservo MODULE src/module.cpp)
 target_link_libraries(_vservo PRIVATE vservo::io)
 set(pkg ${CMAKE_BINARY_DIR}/python/vservo)
 set_target_properties(_vservo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${pkg})
-# The pure-Python part beside the module (the package and its subpackages vservo.plot and
-# vservo.report),
+# The pure-Python part beside the module (the package and its subpackages vservo.plot,
+# vservo.report and vservo.analysis),
 # copied whenever a file of it changes (`cmake --build build` after an edit is enough).
 file(GLOB VSERVO_PY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vservo/*.py)
 file(GLOB VSERVO_PLOT_PY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vservo/plot/*.py)
 file(GLOB VSERVO_REPORT_PY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vservo/report/*.py)
+file(GLOB VSERVO_ANALYSIS_PY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vservo/analysis/*.py)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/vservo_py.stamp
-                   COMMAND ${CMAKE_COMMAND} -E make_directory ${pkg}/plot ${pkg}/report
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${pkg}/plot ${pkg}/report ${pkg}/analysis
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VSERVO_PY} ${pkg}/
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VSERVO_PLOT_PY} ${pkg}/plot/
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VSERVO_REPORT_PY} ${pkg}/report/
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VSERVO_ANALYSIS_PY} ${pkg}/analysis/
                    COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/vservo_py.stamp
-                   DEPENDS ${VSERVO_PY} ${VSERVO_PLOT_PY} ${VSERVO_REPORT_PY}
+                   DEPENDS ${VSERVO_PY} ${VSERVO_PLOT_PY} ${VSERVO_REPORT_PY} ${VSERVO_ANALYSIS_PY}
                    COMMENT "Copying the vservo Python package into ${pkg}")
 add_custom_target(vservo_python ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/vservo_py.stamp)
 add_dependencies(_vservo vservo_python)

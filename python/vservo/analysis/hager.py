@@ -102,10 +102,10 @@ def triangulate(e_img, l, theta):
     cameras give that point (y < 0), as the linear solve does."""
     u = np.asarray(e_img, dtype=float)
     c, g, r = _frames(l, theta)
-    n = r - u[..., None] * g                     # (..., 2 cameras, 2)
-    b = np.sum(n * c, axis=-1)                   # (..., 2)
-    det = n[..., 0, 0] * n[..., 1, 1] - n[..., 0, 1] * n[..., 1, 0]
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):  # an image at infinity: nan
+        n = r - u[..., None] * g                     # (..., 2 cameras, 2)
+        b = np.sum(n * c, axis=-1)                   # (..., 2)
+        det = n[..., 0, 0] * n[..., 1, 1] - n[..., 0, 1] * n[..., 1, 0]
         x = (b[..., 0] * n[..., 1, 1] - n[..., 0, 1] * b[..., 1]) / det
         y = (n[..., 0, 0] * b[..., 1] - b[..., 0] * n[..., 1, 0]) / det
     return np.stack([x, y], axis=-1)

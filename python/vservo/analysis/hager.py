@@ -23,10 +23,15 @@ numerically (python/tests/test_hager_analysis.py):
     not (53)'s (y + cot(theta_hat))^2 + x^2 = cosec^2(theta_hat) (the angle |theta_hat|, a
     disc about twice as large for small errors).  Both cameras turned outward by |theta_hat|
     make the estimated rays diverge by 2 |theta_hat| more than the true ones; where the true
-    rays meet at less than that angle the reconstruction falls behind the cameras.  (53) holds
-    if theta_hat is read as the total (both cameras') vergence error, which then contradicts
-    (51)-(52); a symbolic-algebra slip in the paper or the OCR, either way (53) as printed is
-    the disc of a vergence error of theta_hat / 2.
+    rays meet at less than that angle the reconstruction falls behind the cameras.  (53) as
+    printed is the disc of a per-camera error theta_hat / 2 (theta_hat read as the sum of both
+    cameras' errors), a reading (51)-(52) do not share; whether the slip is the paper's or the
+    OCR's, the correct disc is the one above.
+On the cone's lines min Re(eig M) passes through 0 (one estimated ray parallel to the
+baseline puts the reconstruction on it, where J_hat is infinite); on the disc's rim it passes
+through a pole (the reconstruction at infinity).  In this planar model the eigenvalues of M
+came out real in every rig and point tried (2e5 random ones): `regimes` handles complex ones
+for completeness.
 
 The loop.  The image error is the tool point's stereo projection minus the target's; its
 Jacobian J(P) (2 x 2) maps the tool point's velocity to the error's rate.  The controller

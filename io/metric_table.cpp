@@ -106,6 +106,8 @@ const std::vector<SkillColumn>& skill_columns() {
       {"depth_error", "m", [](const SkillMetrics& s) { return s.depth_error(); }},
       {"overshoot", "1", [](const SkillMetrics& s) { return s.overshoot; }},
       {"tool_path", "m", [](const SkillMetrics& s) { return s.tool_path; }},
+      {"calibration_rotation", "rad", [](const SkillMetrics& s) { return s.calibration_rotation; }},
+      {"calibration_translation", "m", [](const SkillMetrics& s) { return s.calibration_translation; }},
   };
   return table;
 }

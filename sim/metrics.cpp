@@ -85,6 +85,8 @@ void accumulate_skill(SkillMetrics& k, const Model& model, const State& s) {
   if (first) {
     k.task_initial = s.task_true;
     k.depth_axis = model.skill.depth_axis;
+    k.calibration_rotation = std::max(model.skill.calibration_rotation[0], model.skill.calibration_rotation[1]);
+    k.calibration_translation = std::max(model.skill.calibration_translation[0], model.skill.calibration_translation[1]);
     for (std::size_t i = 0; i < model.skill.skills.size() && k.point_to_point < 0; ++i)
       if (model.skill.skills[i]->type() == skills::SkillType::point_to_point) k.point_to_point = static_cast<int>(i);
   }

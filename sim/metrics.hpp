@@ -45,6 +45,8 @@ struct SkillMetrics {
   Vec3 last_tool = Vec3::Zero();
   Vec3 depth_axis = Vec3::UnitZ();  // the model's SkillTask::depth_axis
   int point_to_point = -1;     // the first point_to_point primitive; -1: none
+  double calibration_rotation = 0.0;     // rad, the larger of the two cameras' (SkillTask)
+  double calibration_translation = 0.0;  // m, the same
   // The largest |task error| of a primitive at the last step (m), and a point_to_point's split
   // into the part along the depth axis and the rest.
   double task_error() const;

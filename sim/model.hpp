@@ -252,6 +252,10 @@ struct SkillTask {
   int frame = -1;                  // the robot frame carrying the tool
   Vec3 depth_axis = Vec3::UnitZ(); // unit, world: the mean of the true cameras' optical axes
   int cameras[2] = {0, 1};
+  // each camera's calibration error: the angle (rad) and the distance (m) between its true
+  // and nominal poses
+  double calibration_rotation[2] = {0.0, 0.0};
+  double calibration_translation[2] = {0.0, 0.0};
 };
 
 struct PixelMeasurement;  // sim/camera.hpp

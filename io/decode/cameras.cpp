@@ -108,7 +108,7 @@ CameraSpec read_camera(Reader& c, const Model& m, std::set<std::string>& names) 
   return cam;
 }
 
-SceneFeature read_feature(Reader& r, const Model& m, std::set<std::string>& names) {
+SceneFeature read_feature(Reader& r, const Model& m, std::set<std::string>& names, Rng& jitter_rng) {
   SceneFeature f;
   f.name = read_name(r, names);
   enum class Type { point, segment, line };
@@ -127,6 +127,14 @@ SceneFeature read_feature(Reader& r, const Model& m, std::set<std::string>& name
     }
   }
   f.frame = read_frame(r, m);
+  // a world point placed at random about where it is written: uniform in +-jitter per axis
+  const double jitter = r.number("jitter", 0.0, kNonNegative);
+  if (jitter > 0.0) {
+    auto* p = std::get_if<ScenePoint>(&f.shape);
+    if (!p || f.frame >= 0)
+      cfg::fail(*r.node("jitter"), r.sub("jitter"), "jitter places a point of the world target at random: this feature is not one");
+    for (int a = 0; a < 3; ++a) p->p[a] += jitter * (2.0 * jitter_rng.uniform() - 1.0);
+  }
   if (f.frame < 0) {
     f.target.pose0 = read_pose(r.section("pose"));
     f.target.velocity = r.vector<3>("velocity", Vec3::Zero());
@@ -212,6 +220,7 @@ std::vector<CameraSpec> read_stereo_rig(Reader r, const Model& m, std::set<std::
     const double right = e.number("right_rotation", 0.0, Range{-1.5, 1.5});
     const double verg = e.number("vergence", 0.0, Range{-1.5, 1.5});
     const double db = e.number("baseline", 0.0, Range{-baseline, 10.0});
+    const double dd = e.number("distance", 0.0, Range{-distance, 10.0});
     off[0] = turn_y(left + verg), off[1] = turn_y(-(right + verg));
     const double df = e.number("focal_length", 0.0, kAny);
     const Vec2 dc = e.vector<2>("center", Vec2::Zero());
@@ -223,6 +232,13 @@ std::vector<CameraSpec> read_stereo_rig(Reader r, const Model& m, std::set<std::
     Pose shift = Pose::Identity();
     shift.translation() = rig.right.world_T_camera.linear().transpose() * (db * b);
     off[1] = shift * off[1];
+    // both cameras moved along the rig's axis, away from the fixation point (dd < 0: toward)
+    for (int i = 0; i < 2; ++i) {
+      const Pose& T = i == 0 ? rig.left.world_T_camera : rig.right.world_T_camera;
+      Pose back = Pose::Identity();
+      back.translation() = T.linear().transpose() * (-dd * z);
+      off[static_cast<std::size_t>(i)] = back * off[static_cast<std::size_t>(i)];
+    }
     for (int i = 0; i < 2; ++i) off[static_cast<std::size_t>(i)] = off[static_cast<std::size_t>(i)] *
                                                                     read_pose(e.section(i == 0 ? "left" : "right"));
     Reader rnd = e.section("random");
@@ -277,7 +293,8 @@ void read_camera_list(Reader& top, Model& m) {
   for (Reader& c : top.items("cameras")) cameras.push_back(read_camera(c, m, names));
   std::vector<SceneFeature> features;
   std::set<std::string> feature_names;
-  for (Reader& f : top.items("scene")) features.push_back(read_feature(f, m, feature_names));
+  Rng jitter_rng(m.seed, Stream::scene);  // the scene's jittered points, in scene order
+  for (Reader& f : top.items("scene")) features.push_back(read_feature(f, m, feature_names, jitter_rng));
   if (cameras.empty()) cfg::fail(cams_at, "cameras", "expected at least one camera");
   if (features.empty())
     cfg::fail(scene ? *scene : cams_at, "scene", "missing: the features the cameras see (a list)");

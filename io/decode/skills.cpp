@@ -222,6 +222,12 @@ void read_stereo_skill(Reader& r, Model& m) {
   Vec3 axis = Vec3::Zero();
   for (int c : task.cameras) axis += v.cameras()[static_cast<std::size_t>(c)].mount_actual.frame_T_camera.linear().col(2);
   task.depth_axis = axis.normalized();
+  for (int i = 0; i < 2; ++i) {
+    const CameraSpec& cam = v.cameras()[static_cast<std::size_t>(task.cameras[i])];
+    const Pose d = cam.mount_nominal.frame_T_camera.inverse(Eigen::Isometry) * cam.mount_actual.frame_T_camera;
+    task.calibration_rotation[i] = Eigen::AngleAxisd(d.linear()).angle();
+    task.calibration_translation[i] = d.translation().norm();
+  }
 }
 
 }  // namespace vservo::decode

@@ -16,7 +16,7 @@ stereo_rig:
   distance: 0.80              # m, fixation point to the baseline's midpoint
   baseline: 0.30              # m
   # vergence: 0.1853          # rad each camera, inward; default: the axes cross at the fixation point
-  size: [640, 480]            # px
+  size: [768, 493]            # px: the Sony XC-77's effective pixels
   focal_length: [1250, 1250]  # px: 12.5 mm / 0.01 mm
   frame_rate: 27              # Hz: the whole loop's rate (tracking and control)
   digitise: true

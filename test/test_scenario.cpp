@@ -16,6 +16,7 @@
 #include "sim/camera/orthographic.hpp"
 #include "sim/camera/pinhole_model.hpp"
 #include "sim/control/cartesian_velocity.hpp"
+#include "sim/control/stereo_skill.hpp"
 #include "sim/control/visual_servo.hpp"
 #include "sim/control/inner_loop.hpp"
 #include "sim/control/joint_velocity.hpp"
@@ -336,6 +337,14 @@ const std::string kServo =
     " {name: p3, point: [0.1, 0.1, 0]}, {name: p4, point: [-0.1, 0.1, 0]},"
     " {name: l, type: line, point: [0, 0, 0], direction: [1, 0, 0]}]\n"
     "controller: {type: visual_servo, goal: {translation: [0, 0, 0.75]}}\n";
+// Hager's rig, two tool points and three target points under a stereo skill: the stereo_rig and
+// stereo_skill keys' base.
+const std::string kSkill =
+    "robot: {type: free_body}\n"
+    "stereo_rig: {fixation: [0.5, 0, 0.1]}\n"
+    "scene: [{name: S, frame: body}, {name: T, point: [0, 0.05, 0.03], frame: body},"
+    " {name: P, point: [0.5, 0, 0.1]}, {name: Q, point: [0.5, 0.05, 0.14]}, {name: R, point: [0.5, -0.04, 0.2]}]\n"
+    "controller: {type: stereo_skill, skills: [{tool: S, target: P}]}\n";
 // A scaled orthographic camera (it sees no lines).
 const std::string kOrtho = "robot: {type: free_body}\n"
                            "controller: {type: cartesian_velocity}\n"
@@ -363,6 +372,20 @@ const vservo::CartesianVelocityParams& cartesian(const vservo::Scenario& s) {
 }
 const vservo::VisualServoParams& servo(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::VisualServoLaw&>(*s.model.law).params();
+}
+const vservo::StereoSkillParams& skill(const vservo::Scenario& s) {
+  return dynamic_cast<const vservo::StereoSkillLaw&>(*s.model.law).params();
+}
+// A listed camera's nominal or true world pose.
+const vservo::Pose& mount(const vservo::Scenario& s, std::size_t i, bool actual = false) {
+  return actual ? camera(s, i).mount_actual.frame_T_camera : camera(s, i).mount_nominal.frame_T_camera;
+}
+// The true camera's pose in the nominal camera's frame (the rig's error).
+vservo::Pose rig_error(const vservo::Scenario& s, std::size_t i) {
+  return mount(s, i).inverse(Eigen::Isometry) * mount(s, i, true);
+}
+double baseline_of(const vservo::Scenario& s, bool actual) {
+  return (mount(s, 1, actual).translation() - mount(s, 0, actual).translation()).norm();
 }
 const vservo::JointVelocityParams& joint_law(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::JointVelocityLaw&>(*s.model.law).params();
@@ -648,6 +671,129 @@ std::vector<KeyCheck> key_checks() {
        [](const Scenario& s) { return feature(s, 0).target.pose0.translation() == vservo::Vec3(0, 0, 2); }, 0, kServo},
       {"initial.camera_to_target.rotation", {"initial.camera_to_target.rotation=[0, 0, 0.5]"},
        [](const Scenario& s) { return near_vec(rotation_vector(feature(s, 0).target.pose0), {0, 0, 0.5}); }, 0, kServo},
+      // stereo_skill (the kSkill base)
+      {"controller.type", {}, [](const Scenario& s) { return skill(s).skills.size() == 1; }, 0, kSkill},
+      {"controller.cameras", {"controller.cameras=[right, left]"},
+       [](const Scenario& s) { return skill(s).cameras[0] == 1 && skill(s).cameras[1] == 0; }, 0, kSkill},
+      {"controller.frame", {"controller.frame=body"}, [](const Scenario& s) { return skill(s).frame == 0; }, 0, kSkill},
+      {"controller.skills", {"controller.skills=[{tool: S, target: P}, {tool: T, target: Q}]"},
+       [](const Scenario& s) { return skill(s).skills.size() == 2 && skill(s).groups.size() == 2; }, 0, kSkill},
+      {"controller.skills[i].type", {"controller.skills.0.type=alignment", "controller.skills.0.tool=[S, T]", "controller.skills.0.target=[P, Q]"},
+       [](const Scenario& s) {
+         return skill(s).skills.size() == 2 && skill(s).groups[0].degree == 4 &&
+                skill(s).skills[1].skill->type() == vservo::skills::SkillType::line_to_point;
+       }, 0, kSkill},
+      {"controller.skills[i].tool", {"controller.skills.0.tool=T"},
+       [](const Scenario& s) { return skill(s).skills[0].skill->tool().a == 1; }, 0, kSkill},
+      {"controller.skills[i].target", {"controller.skills.0.target=Q"},
+       [](const Scenario& s) { return skill(s).skills[0].skill->target().a == 3; }, 0, kSkill},
+      {"controller.skills[i].name", {"controller.skills.0.name=touch"},
+       [](const Scenario& s) { return skill(s).skills[0].name == "touch" && s.model.skill.names[0] == "touch"; }, 0, kSkill},
+      {"controller.feedback", {"controller.feedback=position"},
+       [](const Scenario& s) { return skill(s).feedback == vservo::SkillFeedback::position; }, 0, kSkill},
+      {"controller.motion", {"controller.motion=translation"},
+       [](const Scenario& s) { return skill(s).motion == vservo::SkillMotion::translation; }, 0, kSkill},
+      {"controller.centre", {"controller.centre=T"}, [](const Scenario& s) { return skill(s).centre == 1; }, 0, kSkill},
+      {"controller.gain", {"controller.gain=3.5"}, [](const Scenario& s) { return skill(s).gain == 3.5; }, 0, kSkill},
+      {"controller.delay", {"controller.delay=0.079"}, [](const Scenario& s) { return skill(s).delay == 0.079; }, 0, kSkill},
+      {"controller.max_speed", {"controller.max_speed=0.08"}, [](const Scenario& s) { return skill(s).max_speed == 0.08; }, 0, kSkill},
+      {"controller.secondary", {"controller.secondary=[0, 0, 0, 0, 0, 0.2]"},
+       [](const Scenario& s) { return skill(s).secondary[5] == 0.2 && skill(s).secondary.norm() == 0.2; }, 0, kSkill},
+      {"controller.approach.axis", {"controller.approach={axis: [Q, P], tool: S, target: R}"},
+       [](const Scenario& s) { return skill(s).approach.enabled && skill(s).approach.from == 3 && skill(s).approach.to == 2; }, 0, kSkill},
+      {"controller.approach.tool", {"controller.approach={axis: [Q, P], tool: T, target: R}"},
+       [](const Scenario& s) { return skill(s).approach.tool == 1; }, 0, kSkill},
+      {"controller.approach.target", {"controller.approach={axis: [Q, P], tool: T, target: R}"},
+       [](const Scenario& s) { return skill(s).approach.target == 4; }, 0, kSkill},
+      {"controller.approach.speed", {"controller.approach={axis: [Q, P], tool: S, target: R, speed: 0.02}"},
+       [](const Scenario& s) { return skill(s).approach.speed == 0.02; }, 0, kSkill},
+      {"controller.approach.gain", {"controller.approach={axis: [Q, P], tool: S, target: R, gain: 3}"},
+       [](const Scenario& s) { return skill(s).approach.gain == 3; }, 0, kSkill},
+      {"controller.approach.when_e_below", {"controller.approach={axis: [Q, P], tool: S, target: R, when_e_below: 0.002}"},
+       [](const Scenario& s) { return skill(s).approach.when_e_below == 0.002; }, 0, kSkill},
+      {"controller.approach.tolerance", {"controller.approach={axis: [Q, P], tool: S, target: R, tolerance: 0.001}"},
+       [](const Scenario& s) { return skill(s).approach.tolerance == 0.001; }, 0, kSkill},
+      {"controller.singular_angle", {"controller.singular_angle=0.1"},
+       [](const Scenario& s) { return skill(s).singular_angle == 0.1; }, 0, kSkill},
+      {"controller.stop.e_norm", {"controller.stop.e_norm=0.002"}, [](const Scenario& s) { return skill(s).stop_e_norm == 0.002; }, 0, kSkill},
+      {"controller.stop.iterations", {"controller.stop.iterations=77"}, [](const Scenario& s) { return skill(s).max_iterations == 77; }, 0, kSkill},
+      {"controller.stop.at_convergence", {"controller.stop.at_convergence=false"},
+       [](const Scenario& s) { return !skill(s).stop_at_convergence; }, 0, kSkill},
+      {"controller.damping", {"controller.damping=0.01"}, [](const Scenario& s) { return skill(s).damping == 0.01; }, 0, kSkill},
+      // stereo_rig (the kSkill base)
+      {"stereo_rig.names", {"stereo_rig.names=[a, b]"},
+       [](const Scenario& s) { return camera(s, 0).name == "a" && camera(s, 1).name == "b"; }, 0, kSkill},
+      {"stereo_rig.fixation", {"stereo_rig.fixation=[0.4, 0.1, 0.2]"},
+       [](const Scenario& s) {  // the optical axes cross there
+         const vservo::Vec3 f(0.4, 0.1, 0.2);
+         for (std::size_t i = 0; i < 2; ++i) {
+           const vservo::Vec3 to = (f - mount(s, i).translation()).normalized();
+           if ((to - mount(s, i).linear().col(2)).norm() > 1e-12) return false;
+         }
+         return true;
+       }, 0, kSkill},
+      {"stereo_rig.direction", {"stereo_rig.direction=[0, -1, 0]"},
+       [](const Scenario& s) { return std::abs(mount(s, 0).translation().y() + 0.8) < 1e-12; }, 0, kSkill},
+      {"stereo_rig.up", {"stereo_rig.up=[0, 1, 0]"},
+       [](const Scenario& s) { return near_vec(mount(s, 0).linear().col(1), {0, -1, 0}); }, 0, kSkill},
+      {"stereo_rig.distance", {"stereo_rig.distance=0.5"},
+       [](const Scenario& s) { return near(0.5 * (mount(s, 0).translation() + mount(s, 1).translation()).x(), 1.0); }, 0, kSkill},
+      {"stereo_rig.baseline", {"stereo_rig.baseline=0.2"}, [](const Scenario& s) { return near(baseline_of(s, false), 0.2); }, 0, kSkill},
+      {"stereo_rig.vergence", {"stereo_rig.vergence=0"},
+       [](const Scenario& s) { return near_vec(mount(s, 0).linear().col(2), {-1, 0, 0}); }, 0, kSkill},
+      {"stereo_rig.size", {"stereo_rig.size=[768, 493]"}, [](const Scenario& s) { return pinhole(s).width == 768 && pinhole(s).height == 493; }, 0, kSkill},
+      {"stereo_rig.focal_length", {"stereo_rig.focal_length=[1000, 1100]"},
+       [](const Scenario& s) { return pinhole(s).fx == 1000 && pinhole(s).fy == 1100; }, 0, kSkill},
+      {"stereo_rig.center", {"stereo_rig.center=[300, 200]"}, [](const Scenario& s) { return pinhole(s).cx == 300 && pinhole(s).cy == 200; }, 0, kSkill},
+      {"stereo_rig.near", {"stereo_rig.near=0.01"},
+       [](const Scenario& s) { return dynamic_cast<const vservo::PinholeModel&>(*camera(s).nominal).near() == 0.01; }, 0, kSkill},
+      {"stereo_rig.frame_rate", {"stereo_rig.frame_rate=27"}, [](const Scenario& s) { return camera(s, 1).timing.frame_rate == 27; }, 0, kSkill},
+      {"stereo_rig.latency", {"stereo_rig.latency=2"}, [](const Scenario& s) { return camera(s, 1).timing.latency == 2; }, 0, kSkill},
+      {"stereo_rig.digitise", {"stereo_rig.digitise=true"}, [](const Scenario& s) { return camera(s, 1).digitise; }, 0, kSkill},
+      {"stereo_rig.rounding", {"stereo_rig.rounding=floor"}, [](const Scenario& s) { return camera(s, 1).rounding == vservo::Rounding::floor; }, 0, kSkill},
+      {"stereo_rig.noise.sigma", {"stereo_rig.noise.sigma=0.2"},
+       [](const Scenario& s) { return camera(s, 1).noise_sigma == 0.2 && near(camera(s, 1).noise_max, 0.6); }, 0, kSkill},
+      {"stereo_rig.noise.max", {"stereo_rig.noise.sigma=0.2", "stereo_rig.noise.max=0.5"},
+       [](const Scenario& s) { return camera(s, 1).noise_max == 0.5; }, 0, kSkill},
+      {"stereo_rig.error.left_rotation", {"stereo_rig.error.left_rotation=0.1"},  // inward: toward +x of the left camera
+       [](const Scenario& s) { return near_vec(rotation_vector(rig_error(s, 0)), {0, 0.1, 0}) && rig_error(s, 1).isApprox(vservo::Pose::Identity()); }, 0, kSkill},
+      {"stereo_rig.error.right_rotation", {"stereo_rig.error.right_rotation=0.1"},
+       [](const Scenario& s) { return near_vec(rotation_vector(rig_error(s, 1)), {0, -0.1, 0}); }, 0, kSkill},
+      {"stereo_rig.error.vergence", {"stereo_rig.error.vergence=0.05"},
+       [](const Scenario& s) {
+         return near_vec(rotation_vector(rig_error(s, 0)), {0, 0.05, 0}) && near_vec(rotation_vector(rig_error(s, 1)), {0, -0.05, 0});
+       }, 0, kSkill},
+      {"stereo_rig.error.baseline", {"stereo_rig.error.baseline=-0.1"},
+       [](const Scenario& s) { return near(baseline_of(s, true), 0.2) && near(baseline_of(s, false), 0.3); }, 0, kSkill},
+      {"stereo_rig.error.distance", {"stereo_rig.error.distance=-0.3"},
+       [](const Scenario& s) { return near(mount(s, 0, true).translation().x(), 1.0) && near(mount(s, 1, true).translation().x(), 1.0); }, 0, kSkill},
+      {"stereo_rig.error.focal_length", {"stereo_rig.error.focal_length=25"},
+       [](const Scenario& s) { return pinhole(s, true).fx == 1275 && pinhole(s, true).fy == 1275 && pinhole(s).fx == 1250; }, 0, kSkill},
+      {"stereo_rig.error.center", {"stereo_rig.error.center=[3, -2]"},
+       [](const Scenario& s) { return pinhole(s, true).cx == 323 && pinhole(s, true).cy == 238; }, 0, kSkill},
+      {"stereo_rig.error.left.translation", {"stereo_rig.error.left.translation=[0.01, 0, 0]"},
+       [](const Scenario& s) { return near_vec(rig_error(s, 0).translation(), {0.01, 0, 0}); }, 0, kSkill},
+      {"stereo_rig.error.left.rotation", {"stereo_rig.error.left.rotation=[0, 0, 0.02]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(rig_error(s, 0)), {0, 0, 0.02}); }, 0, kSkill},
+      {"stereo_rig.error.right.translation", {"stereo_rig.error.right.translation=[0, 0.01, 0]"},
+       [](const Scenario& s) { return near_vec(rig_error(s, 1).translation(), {0, 0.01, 0}); }, 0, kSkill},
+      {"stereo_rig.error.right.rotation", {"stereo_rig.error.right.rotation=[0.03, 0, 0]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(rig_error(s, 1)), {0.03, 0, 0}); }, 0, kSkill},
+      {"stereo_rig.error.random.rotation", {"stereo_rig.error.random.rotation=0.02"},
+       [](const Scenario& s) {
+         const double a = rotation_vector(rig_error(s, 0)).norm(), b = rotation_vector(rig_error(s, 1)).norm();
+         return a > 0 && a <= 0.06 * std::sqrt(3.0) && b > 0 && a != b && rig_error(s, 0).translation().norm() < 1e-12;
+       }, 0, kSkill},
+      {"stereo_rig.error.random.translation", {"stereo_rig.error.random.translation=0.01"},
+       [](const Scenario& s) {
+         const double a = rig_error(s, 0).translation().norm();
+         return a > 0 && a <= 0.03 * std::sqrt(3.0) && rotation_vector(rig_error(s, 0)).norm() < 1e-12;
+       }, 0, kSkill},
+      {"scene[i].jitter", {"scene.2.jitter=0.005"},
+       [](const Scenario& s) {
+         const vservo::Vec3 d = std::get<vservo::ScenePoint>(feature(s, 2).shape).p - vservo::Vec3(0.5, 0, 0.1);
+         return d.lpNorm<Eigen::Infinity>() <= 0.005 && d.norm() > 0;
+       }, 0, kSkill},
       {"controller.inner.type", {"controller.inner.type=computed_torque"},
        [](const Scenario& s) { return s.model.inner->type == vservo::InnerLoopType::computed_torque; }, 0, kPumaVel},
       {"controller.inner.kv", {"controller.inner.kv=[1, 2, 3, 4, 5, 6]"},
@@ -873,7 +1019,7 @@ TEST_CASE("every documented key reaches its Model field", "[scenario]") {
     INFO(c.key << " on " << c.base);
     CHECK(c.ok(vservo::scenario_from_text(c.base, "probe.yaml", c.sets)));
   }
-  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel, kServo}) {
+  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel, kServo, kSkill}) {
     std::set<std::string> resolved;
     leaf_keys(vservo::scenario_from_text(base, "probe.yaml").resolved, "", resolved);
     for (std::string k : resolved) {

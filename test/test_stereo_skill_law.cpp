@@ -247,4 +247,56 @@ initial: {q: [0.46, 0.05, 0.14, 0, 0, 0]}
   }
 }
 
+TEST_CASE("stereo_skill and stereo_rig bad input: one line naming the file, line and key", "[stereo_skill]") {
+  const auto err = [&](const std::string& yaml, const std::vector<std::string>& sets = {}) {
+    return test::error_of(yaml, sets);
+  };
+  // each: the text, and what the message must hold
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"controller.skills.0.type=point_to_plane"}, "controller.skills[0].type: expected one of point_to_point"},
+      {{"controller.skills.0.tool=P"}, "controller.skills[0].tool: scene point 'P' is not on the tool's frame"},
+      {{"controller.skills.0.target=S"}, "controller.skills[0].target: scene point 'S' is on the robot"},
+      {{"controller.skills.0.target=Z"}, "controller.skills[0].target: no scene point 'Z' (points: S, T, P, Q)"},
+      {{"controller.skills.0.type=point_to_line"}, "controller.skills[0].target: expected a line: two scene points [P, Q], got"},
+      {{"controller.skills.0.type=point_to_line", "controller.skills.0.target=[P, P]"}, "a line needs two different points"},
+      {{"controller.skills.0.type=rigid_link", "controller.skills.0.tool=[S, T]", "controller.skills.0.target=[P, Q, P]"},
+       "controller.skills[0].tool[0]: expected a line: two scene points [A, B], got 'S'"},
+      {{"controller.centre=P"}, "controller.centre: scene point 'P' is not on the tool's frame"},
+      {{"controller.cameras=[left, left]"}, "the two cameras are the same"},
+      {{"controller.cameras=[left, middle]"}, "controller.cameras[1]: no camera 'middle' in cameras"},
+      {{"controller.feedback=both"}, "controller.feedback: expected one of image, position"},
+      {{"controller.approach={tool: S, target: P}"}, "controller.approach.axis: missing"},
+      {{"controller.skills.0.name=a-b"}, "controller.skills[0].name: expected a name"},
+      {{"controller.skills=[{tool: S, target: P}, {tool: T, target: Q, name: pp1}]"}, "the skill name 'pp1' is taken"},
+      {{"controller.delay=-1"}, "controller.delay"},
+      {{"trajectory.type=traj1"}, "trajectory: a stereo_skill law's goal is its skills' constraints, not a trajectory"},
+      {{"stereo_rig.error.tilt=0.1"}, "stereo_rig.error.tilt: unknown key"},
+      {{"stereo_rig.up=[1, 0, 0]"}, "stereo_rig.up: expected `up` and `direction` non-zero and not parallel"},
+      {{"stereo_rig.names=[left, left]"}, "the name 'left' is taken"},
+      {{"scene.0.jitter=0.01"}, "scene[0].jitter: jitter places a point of the world target at random: this feature is not one"},
+  };
+  const std::string base = R"(robot: {type: free_body}
+stereo_rig: {fixation: [0.5, 0, 0.1]}
+scene:
+  - {name: S, frame: body}
+  - {name: T, point: [0, 0.05, 0.03], frame: body}
+  - {name: P, point: [0.5, 0, 0.1]}
+  - {name: Q, point: [0.5, 0.05, 0.14]}
+controller: {type: stereo_skill, skills: [{tool: S, target: P}]}
+)";
+  REQUIRE(err(base).empty());
+  for (const auto& [sets, want] : cases) {
+    const std::string e = err(base, sets);
+    INFO(sets.front() << " => " << e);
+    CHECK_THAT(e, Catch::Contains(want));
+    CHECK(e.find('\n') == std::string::npos);
+    // the file and line, or the override that set the value
+    CHECK((e.rfind("fixture.yaml:", 0) == 0 || e.rfind("--set controller.", 0) == 0 || e.rfind("--set stereo_rig.", 0) == 0 ||
+           e.rfind("--set scene.", 0) == 0 || e.rfind("--set trajectory.", 0) == 0));
+  }
+  // a camera on the robot cannot be one of the pair
+  CHECK_THAT(err(base + "cameras: [{name: eye, mount: {frame: body}}]\n", {"controller.cameras=[left, eye]"}),
+             Catch::Contains("camera 'eye' is on the robot; the skills need fixed cameras"));
+}
+
 }  // namespace vservo

@@ -49,7 +49,19 @@ struct Entry {
 };
 
 // One entry of `skills`: a primitive, or a composition expanded into primitives (Hager IV-B).
-SkillGroup read_skill(Reader& r, const FeatureVision& v, std::size_t index, std::vector<Entry>& out,
+// Every point of an operand on the tool's frame (tool) or in the world (target).
+void check_side(const FeatureVision& v, const Operand& o, int frame, bool tool, const Node& at, const std::string& key) {
+  for (int i : {o.a, o.b}) {
+    if (i < 0) continue;
+    const SceneFeature& f = v.scene()[static_cast<std::size_t>(i)];
+    if (tool && f.frame != frame)
+      cfg::fail(at, key, "scene point " + cfg::quote(f.name) + " is not on the tool's frame: the tool's operands move with the robot");
+    if (!tool && f.frame >= 0)
+      cfg::fail(at, key, "scene point " + cfg::quote(f.name) + " is on the robot: the target's operands are fixed in the world");
+  }
+}
+
+SkillGroup read_skill(Reader& r, const FeatureVision& v, int frame, std::size_t index, std::vector<Entry>& out,
                       std::set<std::string>& names) {
   enum class T { pp, pl, lp, alignment, positioned, rigid };
   const T t = r.choice("type", T::pp,
@@ -105,6 +117,10 @@ SkillGroup read_skill(Reader& r, const FeatureVision& v, std::size_t index, std:
       break;
     }
   }
+  for (std::size_t k = first; k < out.size(); ++k) {
+    check_side(v, out[k].tool, frame, true, *tool, tk);
+    check_side(v, out[k].target, frame, false, *target, gk);
+  }
   SkillGroup g;
   g.type = kType[ti];
   g.name = r.text("name", std::string(kAbbr[ti]) + std::to_string(index + 1));
@@ -154,7 +170,7 @@ void read_stereo_skill(Reader& r, Model& m) {
   const Node* list = r.node("skills");
   if (!list) cfg::fail(at, r.sub("skills"), "missing: the skills to stack (a list of {type, tool, target})");
   std::size_t k = 0;
-  for (Reader& s : r.items("skills")) p.groups.push_back(read_skill(s, v, k++, entries, names));
+  for (Reader& s : r.items("skills")) p.groups.push_back(read_skill(s, v, p.frame, k++, entries, names));
   if (p.groups.empty()) cfg::fail(*list, r.sub("skills"), "expected at least one skill");
   for (const SkillGroup& g : p.groups)
     for (int j = 0; j < g.count; ++j) {
@@ -168,6 +184,7 @@ void read_stereo_skill(Reader& r, Model& m) {
   p.motion = r.choice("motion", p.motion, {{"screw", SkillMotion::screw}, {"translation", SkillMotion::translation}});
   if (const Node* c = r.node("centre"); c && !(c->kind == Kind::scalar && c->scalar == "base")) {
     p.centre = scene_point(v, *c, r.sub("centre"));
+    check_side(v, {p.centre}, p.frame, true, *c, r.sub("centre"));
     r.record("centre", c->scalar);
   } else {
     r.text("centre", "base");
@@ -185,10 +202,13 @@ void read_stereo_skill(Reader& r, Model& m) {
     const auto ft = point_list(v, *axis, a.sub("axis"), 2, "the axis: two scene points [from, to]");
     a.record("axis", "list");
     ap.from = ft[0], ap.to = ft[1];
+    check_side(v, {ap.from, ap.to}, p.frame, false, *axis, a.sub("axis"));
     for (const char* key : {"tool", "target"}) {
       const Node* n = a.node(key);
       if (!n) cfg::fail(a.anchor(), a.sub(key), "missing: the approach's distance is from a tool point to a target point");
-      (std::string(key) == "tool" ? ap.tool : ap.target) = scene_point(v, *n, a.sub(key));
+      int& i = std::string(key) == "tool" ? ap.tool : ap.target;
+      i = scene_point(v, *n, a.sub(key));
+      check_side(v, {i}, p.frame, std::string(key) == "tool", *n, a.sub(key));
       a.record(key, n->scalar);
     }
     ap.speed = a.number("speed", ap.speed, kPositive);

@@ -48,18 +48,23 @@ const std::vector<MetricColumn>& metric_columns() {
   return table;
 }
 
+namespace {
+// "converged in N WHAT (t = T s, |e| = E)", or why not
+std::string outcome(const RunResult& r, bool converged, long n, double t, double e, const char* what) {
+  char text[200];
+  if (converged)
+    std::snprintf(text, sizeof text, "converged in %ld %s (t = %g s, |e| = %.3g)", n, what, t, e);
+  else if (r.diverged || r.failed)
+    std::snprintf(text, sizeof text, "did not converge: stopped after %ld %s (|e| = %.3g)", n, what, e);
+  else
+    std::snprintf(text, sizeof text, "did not converge in %ld %s (|e| = %.3g)", n, what, e);
+  return text;
+}
+}  // namespace
+
 std::string servo_outcome(const RunResult& r) {
   const ServoMetrics& s = r.metrics.servo;
-  char text[160];
-  if (s.converged)
-    std::snprintf(text, sizeof text, "converged in %ld iterations (t = %g s, |e| = %.3g)", s.iterations,
-                  s.t_converged, s.e_norm_final);
-  else if (r.diverged || r.failed)
-    std::snprintf(text, sizeof text, "did not converge: stopped after %ld iterations (|e| = %.3g)", s.iterations,
-                  s.e_norm_final);
-  else
-    std::snprintf(text, sizeof text, "did not converge in %ld iterations (|e| = %.3g)", s.iterations, s.e_norm_final);
-  return text;
+  return outcome(r, s.converged, s.iterations, s.t_converged, s.e_norm_final, "iterations");
 }
 
 const std::vector<ServoColumn>& servo_columns() {
@@ -81,16 +86,7 @@ const std::vector<ServoColumn>& servo_columns() {
 
 std::string skill_outcome(const RunResult& r) {
   const SkillMetrics& s = r.metrics.skill;
-  char text[200];
-  if (s.converged)
-    std::snprintf(text, sizeof text, "converged in %ld updates (t = %g s, |e| = %.3g)", s.iterations, s.t_converged,
-                  s.e_norm_final);
-  else if (r.diverged || r.failed)
-    std::snprintf(text, sizeof text, "did not converge: stopped after %ld updates (|e| = %.3g)", s.iterations,
-                  s.e_norm_final);
-  else
-    std::snprintf(text, sizeof text, "did not converge in %ld updates (|e| = %.3g)", s.iterations, s.e_norm_final);
-  return text;
+  return outcome(r, s.converged, s.iterations, s.t_converged, s.e_norm_final, "updates");
 }
 
 const std::vector<SkillColumn>& skill_columns() {

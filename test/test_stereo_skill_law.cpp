@@ -14,6 +14,7 @@
 
 #include "io/scenario.hpp"
 #include "sim/control/stereo_skill.hpp"
+#include "sim/camera/pinhole_model.hpp"
 #include "sim/simulation.hpp"
 #include "support.hpp"
 
@@ -73,6 +74,23 @@ Trace run_trace(const std::string& yaml, const std::vector<std::string>& sets = 
     }
   });
   return tr;
+}
+
+// Where the images of S and P fall in the same pixels of both cameras, each true image
+// coordinate of S is within 1 px of P's: |s - p| < 2 px / f over the four, and |S - P| is below
+// that over the least singular value of the TRUE stereo Jacobian at P (to first order).
+double one_pixel_bound(const Scenario& sc, const Vec3& P) {
+  Eigen::Matrix<double, 4, 3> J;
+  double f = 0.0;
+  for (int c = 0; c < 2; ++c) {
+    const CameraSpec& cam = sc.model.vision->cameras()[static_cast<std::size_t>(c)];
+    const Pose& T = cam.mount_actual.frame_T_camera;
+    const skills::StereoCamera sc_cam{T.linear().transpose(), T.translation()};
+    J.middleRows<2>(2 * c) = skills::projection_jacobian(sc_cam, P);
+    f = dynamic_cast<const PinholeModel&>(*cam.actual).intrinsics().fx;
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 4, 3>> svd(J);
+  return (2.0 / f) / svd.singularValues().minCoeff();
 }
 
 }  // namespace
@@ -138,17 +156,17 @@ TEST_CASE("digitised images: the skill stops where the tool's and the target's p
                                           "stereo_rig.error.baseline=-0.05", "simulation.duration=6"});
   const RunResult r = run(sc.model, 0, nullptr);
   REQUIRE(r.metrics.skill.e_norm_final == 0.0);
-  Eigen::Matrix<double, 4, 3> J;
-  const Vec3 P(0.5, 0.0, 0.1);
-  for (int c = 0; c < 2; ++c) {
-    const Pose& T = sc.model.vision->cameras()[static_cast<std::size_t>(c)].mount_actual.frame_T_camera;
-    const skills::StereoCamera cam{T.linear().transpose(), T.translation()};
-    J.middleRows<2>(2 * c) = skills::projection_jacobian(cam, P);
-  }
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 4, 3>> svd(J);
-  const double bound = (2.0 / 1250.0) / svd.singularValues().minCoeff();
+  const double bound = one_pixel_bound(sc, Vec3(0.5, 0.0, 0.1));
   CHECK(r.metrics.skill.task_error() > 0.0);
   CHECK(r.metrics.skill.task_error() < bound);
+  // the split: depth along the true cameras' mean optical axis, the rest lateral
+  const SkillMetrics& k = r.metrics.skill;
+  Vec3 axis = Vec3::Zero();
+  for (int c = 0; c < 2; ++c) axis += sc.model.vision->cameras()[static_cast<std::size_t>(c)].mount_actual.frame_T_camera.linear().col(2);
+  axis.normalize();
+  const Vec3 E = k.task_final.head<3>();
+  CHECK(k.depth_error() == Approx(std::abs(E.dot(axis))).epsilon(1e-12));
+  CHECK(k.lateral_error() == Approx(std::sqrt(E.squaredNorm() - E.dot(axis) * E.dot(axis))).epsilon(1e-9));
 }
 
 TEST_CASE("the delayed loop turns underdamped at the gain where its characteristic roots meet", "[stereo_skill]") {
@@ -245,6 +263,23 @@ initial: {q: [0.46, 0.05, 0.14, 0, 0, 0]}
     CHECK_FALSE(tr.result.failed);
     CHECK(tr.result.metrics.skill.task_error() < 1e-6);  // e^(-k t) of 4 cm after 8 s: 5e-9 m
   }
+}
+
+TEST_CASE("the PUMA 560 carries the tool point onto the target through its dynamics", "[stereo_skill]") {
+  // the shipped scenario: 27 Hz digitised images, 0.079 s, the inner PI loop, torque limits; the
+  // images of S and P end in the same pixels, so S is within the one-pixel bound of P, and the
+  // tool's path is not much longer than the start's offset
+  const Scenario sc = test::shipped("hager/puma_point_to_point.yaml");
+  const RunResult r = run(sc.model, 0, nullptr);
+  REQUIRE_FALSE(r.failed);
+  const SkillMetrics& k = r.metrics.skill;
+  CHECK(k.converged);
+  CHECK(k.e_norm_final == 0.0);
+  CHECK(k.task_error() < one_pixel_bound(sc, Vec3(0.3656, -0.1201, 0.707)));
+  const double start = k.task_initial.head<3>().norm();
+  CHECK(start == Approx(std::sqrt(0.04 * 0.04 + 0.03 * 0.03 + 0.03 * 0.03)).epsilon(1e-3));
+  CHECK(k.tool_path < 1.2 * start);
+  for (int j = 0; j < 6; ++j) CHECK(r.metrics.saturated_time()[j] == 0.0);
 }
 
 TEST_CASE("stereo_skill and stereo_rig bad input: one line naming the file, line and key", "[stereo_skill]") {

@@ -43,6 +43,17 @@ int read_frame(Reader& r, const Model& m) {
   return i;
 }
 
+// timing, digitisation and image noise: the keys every camera of the list and the rig share
+void read_camera_common(Reader& c, CameraSpec& cam) {
+  cam.timing = read_timing(c, cam.timing);
+  cam.digitise = c.boolean("digitise", cam.digitise);
+  cam.rounding = c.choice("rounding", cam.rounding, kRounding);
+  Reader nz = c.section("noise");
+  cam.noise_sigma = nz.number("sigma", 0.0, kNonNegative);
+  cam.noise_max = nz.number("max", 3.0 * cam.noise_sigma, kNonNegative);
+  nz.finish();
+}
+
 CameraSpec read_camera(Reader& c, const Model& m, std::set<std::string>& names) {
   CameraSpec cam;
   cam.name = read_name(c, names);
@@ -82,15 +93,7 @@ CameraSpec read_camera(Reader& c, const Model& m, std::set<std::string>& names) 
     cam.mount_nominal.frame_T_camera = read_pose(mt.section("pose"));
     mt.finish();
   }
-  cam.timing = read_timing(c, cam.timing);
-  cam.digitise = c.boolean("digitise", cam.digitise);
-  cam.rounding = c.choice("rounding", cam.rounding, kRounding);
-  {
-    Reader nz = c.section("noise");
-    cam.noise_sigma = nz.number("sigma", 0.0, kNonNegative);
-    cam.noise_max = nz.number("max", 3.0 * cam.noise_sigma, kNonNegative);
-    nz.finish();
-  }
+  read_camera_common(c, cam);
   // The true camera: the model's parameters and the mount offset (calibration error).
   cam.actual = cam.nominal;
   cam.mount_actual = cam.mount_nominal;
@@ -198,15 +201,7 @@ std::vector<CameraSpec> read_stereo_rig(Reader r, const Model& m, std::set<std::
 
   CameraSpec base;
   base.nominal = std::make_shared<PinholeModel>(k, near);
-  base.timing = read_timing(r, base.timing);
-  base.digitise = r.boolean("digitise", base.digitise);
-  base.rounding = r.choice("rounding", base.rounding, kRounding);
-  {
-    Reader nz = r.section("noise");
-    base.noise_sigma = nz.number("sigma", 0.0, kNonNegative);
-    base.noise_max = nz.number("max", 3.0 * base.noise_sigma, kNonNegative);
-    nz.finish();
-  }
+  read_camera_common(r, base);
   std::array<CameraSpec, 2> cam{base, base};
   cam[0].name = name[0], cam[1].name = name[1];
   cam[0].mount_nominal.frame_T_camera = rig.left.world_T_camera;

@@ -23,6 +23,15 @@ inline bool plain_name(const std::string& n) {
 // A pose as the scenarios write it: {translation: [m], rotation: [theta-u, rad]}.
 Pose read_pose(Reader r);
 
+// A servo law's `stop` section: |e| threshold (0: never), update count (0: the duration),
+// whether convergence ends the run.
+struct StopRule {
+  double e_norm = 0.0;
+  long iterations = 0;
+  bool at_convergence = true;
+};
+StopRule read_stop(Reader r);
+
 // controller.type visual_servo => m.law (a VisualServoLaw), m.servo.
 // Needs m's robot, listed cameras and initial joints. camera_to_target (initial.camera_to_target,
 // or null): the world targets are placed so that the servo camera sees them at this pose at

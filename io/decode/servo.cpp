@@ -52,6 +52,15 @@ ServoFeature read_feature_entry(Reader& r, const FeatureVision& v, std::set<std:
 
 }  // namespace
 
+StopRule read_stop(Reader st) {
+  StopRule s;
+  s.e_norm = st.number("e_norm", s.e_norm, kNonNegative);
+  s.iterations = st.integer("iterations", s.iterations, 0, kMaxSteps);
+  s.at_convergence = st.boolean("at_convergence", s.at_convergence);
+  st.finish();
+  return s;
+}
+
 void read_visual_servo(Reader& r, Model& m, const Pose* camera_to_target) {
   const Node* type_node = r.node("type");
   const Node& at = type_node ? *type_node : r.anchor();
@@ -182,11 +191,8 @@ void read_visual_servo(Reader& r, Model& m, const Pose* camera_to_target) {
   p.mu = r.number("smooth_start", 0.0, kNonNegative);
   p.secondary = r.vector<6>("secondary", vs::Vec6::Zero());
   {
-    Reader st = r.section("stop");
-    p.stop_e_norm = st.number("e_norm", 0.0, kNonNegative);
-    p.max_iterations = st.integer("iterations", 0, 0, kMaxSteps);
-    p.stop_at_convergence = st.boolean("at_convergence", true);
-    st.finish();
+    const StopRule st = read_stop(r.section("stop"));
+    p.stop_e_norm = st.e_norm, p.max_iterations = st.iterations, p.stop_at_convergence = st.at_convergence;
   }
   p.damping = r.number("damping", p.damping, kNonNegative);
   r.choice("pose_estimator", 0, {{"gauss_newton", 0}});

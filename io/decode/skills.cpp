@@ -219,11 +219,8 @@ void read_stereo_skill(Reader& r, Model& m) {
   }
   p.singular_angle = r.number("singular_angle", p.singular_angle, Range{0.0, 1.5});
   {
-    Reader st = r.section("stop");
-    p.stop_e_norm = st.number("e_norm", 0.0, kNonNegative);
-    p.max_iterations = st.integer("iterations", 0, 0, kMaxSteps);
-    p.stop_at_convergence = st.boolean("at_convergence", true);
-    st.finish();
+    const StopRule st = read_stop(r.section("stop"));
+    p.stop_e_norm = st.e_norm, p.max_iterations = st.iterations, p.stop_at_convergence = st.at_convergence;
   }
   p.damping = r.number("damping", p.damping, kNonNegative);
   std::shared_ptr<const StereoSkillLaw> law;

@@ -212,15 +212,7 @@ void StereoSkillLaw::control(const Observation& o, double dt, ControlMemory& mem
   ServoMemory& sv = mem.servo;
   JointVec q, qd;
   measured_joints(o, q, qd);
-  for (int i = 0; i < o.dof(); ++i) {
-    const JointLimits& lim = limits_[static_cast<std::size_t>(i)];
-    if (q[i] < lim.lower || q[i] > lim.upper) {
-      char what[160];
-      std::snprintf(what, sizeof what, "joint %d at %.6g is outside its range [%.6g, %.6g]", i + 1, q[i],
-                    lim.lower, lim.upper);
-      throw ModelFailure(what);
-    }
-  }
+  check_joint_ranges(limits_, q);
   const auto c0 = static_cast<std::size_t>(p_.cameras[0]), c1 = static_cast<std::size_t>(p_.cameras[1]);
   if (sv.iteration < 0 || o.image_frame[c0] != sv.frame) {
     update(o.images[c0], o.images[c1], *mem.law_data, q, sv);

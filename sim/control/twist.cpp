@@ -4,6 +4,10 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 
+#include <cstdio>
+
+#include "sim/camera.hpp"
+
 namespace vservo {
 
 void frame_twist_to_joints(const RobotModel& nominal, RobotData& d, int frame,
@@ -23,6 +27,18 @@ void frame_twist_to_joints(const RobotModel& nominal, RobotData& d, int frame,
   } else {
     const Eigen::CompleteOrthogonalDecomposition<FrameJacobian> cod(J);
     qd_ref = cod.solve(xi);
+  }
+}
+
+void check_joint_ranges(const std::vector<JointLimits>& limits, const JointVec& q) {
+  for (int i = 0; i < q.size(); ++i) {
+    const JointLimits& lim = limits[static_cast<std::size_t>(i)];
+    if (q[i] < lim.lower || q[i] > lim.upper) {
+      char what[160];
+      std::snprintf(what, sizeof what, "joint %d at %.6g is outside its range [%.6g, %.6g]", i + 1, q[i], lim.lower,
+                    lim.upper);
+      throw ModelFailure(what);
+    }
   }
 }
 

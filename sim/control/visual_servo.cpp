@@ -347,16 +347,7 @@ void VisualServoLaw::control(const Observation& o, double, ControlMemory& mem) c
   }
   JointVec q, qd;
   measured_joints(o, q, qd);
-  // a joint past its range: the arm cannot follow the twist (where the description gives one)
-  for (int i = 0; i < o.dof(); ++i) {
-    const JointLimits& lim = limits_[static_cast<std::size_t>(i)];
-    if (q[i] < lim.lower || q[i] > lim.upper) {
-      char what[160];
-      std::snprintf(what, sizeof what, "joint %d at %.6g is outside its range [%.6g, %.6g]", i + 1, q[i],
-                    lim.lower, lim.upper);
-      throw ModelFailure(what);
-    }
-  }
+  check_joint_ranges(limits_, q);
   mem.e.setZero(o.dof());
   mem.edot.setZero(o.dof());
   twist_to_joints(*mem.law_data, sv.v, q, mem.qd_ref);

@@ -11,12 +11,6 @@ namespace {
 
 using namespace detail;
 
-Mat3 skew(const Vec3& a) {
-  Mat3 S;
-  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return S;
-}
-
 class LineToPoint final : public Skill {
  public:
   LineToPoint(Operand tool, Operand target) : Skill(tool, target) {}

@@ -17,13 +17,13 @@ Mat23 planes(const StereoCamera& cam, const Vec2& x) {
   return A;
 }
 
+}  // namespace
+
 Mat3 skew(const Vec3& a) {
   Mat3 S;
   S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
   return S;
 }
-
-}  // namespace
 
 Vec2 project(const StereoCamera& cam, const Vec3& P) {
   const Vec3 X = cam.R * (P - cam.c);

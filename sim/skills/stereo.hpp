@@ -51,6 +51,9 @@ Vec3 image_line(const Vec2& a, const Vec2& b);
 // d l / d m of l = m / |(m0, m1)| (the normalisation, Hager eq. 41), m unnormalised.
 Mat3 line_normalisation_jacobian(const Vec3& m);
 
+// [a]x: [a]x b = a x b
+Mat3 skew(const Vec3& a);
+
 // The velocity of the point at world position X under the screw u = (v, w) about O:
 // dX/dt = v + w x (X - O) = [I | -[X - O]x] u.
 Mat36 screw_to_point(const Vec3& X_minus_O);

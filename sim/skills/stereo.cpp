@@ -47,7 +47,10 @@ Triangulation triangulate(const StereoRig2& rig, const Vec2& x0, const Vec2& x1)
   // the ray angle says so
   t.point = A.colPivHouseholderQr().solve(b);
   const Vec3 r0 = (t.point - rig.cam[0].c).normalized(), r1 = (t.point - rig.cam[1].c).normalized();
-  t.ray_angle = std::atan2(r0.cross(r1).norm(), r0.dot(r1));
+  // the angle between the viewing LINES (|r0 . r1|), in [0, pi/2]: a point between the cameras
+  // near the baseline has opposite rays (angle near pi) and is as singular as one beyond them
+  // (parallel rays); with the signed dot it read ~pi there and baseline_check let it pass
+  t.ray_angle = std::atan2(r0.cross(r1).norm(), std::abs(r0.dot(r1)));
   return t;
 }
 

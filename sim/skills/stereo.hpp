@@ -36,8 +36,9 @@ Mat23 projection_jacobian(const StereoCamera& cam, const Vec3& P);
 // The least-squares point whose projections are x0 (camera 0) and x1 (camera 1): each image
 // point gives two planes through the camera's centre, [r_x - x r_z; r_y - y r_z] (P - c) = 0,
 // and the four are solved together (Hager eqs. 17-21). Exact (to round-off) when x0, x1 are
-// projections of one point. `ray_angle` (rad) is the angle between the two viewing rays at the
-// point: 0 on the baseline (the singular set of stereo point projection).
+// projections of one point. `ray_angle` (rad) is the angle between the two viewing lines at the
+// point, in [0, pi/2]: 0 on the baseline, beyond the cameras (rays parallel) or between them
+// (rays opposite), the singular set of stereo point projection.
 struct Triangulation {
   Vec3 point = Vec3::Zero();
   double ray_angle = 0.0;

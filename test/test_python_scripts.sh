@@ -32,13 +32,13 @@ for py in "${pythons[@]}"; do
 import sys
 sys.path.insert(0, sys.argv[1])
 argv = list(sys.argv)
-import plot_run, plot_sweep, thesis_report, mpl_env
+import plot_run, plot_sweep, thesis_report, hager_report, mpl_env
 print('marker', sys.argv == argv)" "$src/scripts" 2>&1); rc=$?
     [ $rc -eq 0 ] && [ "$out" = "marker True" ] && ok || bad "$what: exit $rc, output '$out'"
   done
 
   # (b) A script run without matplotlib: one line on stderr naming it, a non-zero exit.
-  for script in plot_run.py plot_sweep.py thesis_report.py; do
+  for script in plot_run.py plot_sweep.py thesis_report.py hager_report.py; do
     err=$(cd "$work" && PYTHONPATH=$work/hide "$py" "$src/scripts/$script" run.csv \
             2>&1 >/dev/null); rc=$?
     [ $rc -ne 0 ] || bad "$py $script without matplotlib: exit 0"

@@ -17,7 +17,8 @@ def script(name, *args, cwd):
                           text=True, env=env, cwd=cwd)
 
 
-@pytest.mark.parametrize("name", ["plot_run.py", "plot_sweep.py", "thesis_report.py"])
+@pytest.mark.parametrize("name", ["plot_run.py", "plot_sweep.py", "thesis_report.py",
+                                  "hager_report.py"])
 def test_help(tmp_path, name):
     p = script(name, "--help", cwd=tmp_path)
     assert p.returncode == 0 and p.stderr == ""

@@ -8,6 +8,20 @@ points of a miscalibrated rig with the paper's boundaries (51)-(53) drawn over i
                                              the stable points (m) and the analytic boundaries
     figure(result=None, region=None)         a Figure of either or both panels
 
+and the experiments of its section V (the report vservo.report.hager1997 draws them from
+vservo-sim runs: vservo.plot Runs, or anything indexed by column name):
+
+    positioning(ax, runs, component)         Fig. 3: one component of the tool point minus the
+                                             target (mm) against time, one colour a run
+    edge_angles(run, edge)                   the tool edge's angles with the world X-Z and Y-Z
+                                             planes (rad) at each row of a run
+    alignment(ax, runs, edge, plane)         Fig. 4: one of those angles (deg) against time
+    error_histogram(ax, values)              a Monte Carlo's errors (m, drawn in mm), marks
+    overshoot_sweep(ax, x, overshoot)        overshoot against a swept parameter (log), the
+                                             criterion and the onset marked
+    median_lines(ax, x, series)              medians against a study's levels (log)
+    trial_errors(ax, x, y, ok)               each trial's two final errors, the success box
+
 The panel functions draw on the given axes and return their artists; `figure` makes a
 vservo.plot Figure (no pyplot).  Importing the module draws nothing and changes no setting.
 """
@@ -18,7 +32,7 @@ from matplotlib.colors import ListedColormap, Normalize, TwoSlopeNorm
 from matplotlib.lines import Line2D
 
 from ..analysis import hager as _h
-from ._common import Figure, options, panel_title
+from ._common import Figure, colours, options, panel_title
 
 STABLE, UNSTABLE = "#cfe8cf", "#f2c4c4"
 
@@ -157,3 +171,177 @@ def figure(result=None, region=None, xs=None, ys=None):
     if region is not None:
         stable_region(axes[-1], *region, xs=xs, ys=ys)
     return fig
+
+
+# ----------------------------------------------------------------------------- section V
+
+COMPONENTS = ("x", "y", "z")
+MARKS = ("C1", "C2", "C4", "C5", "C6")  # reference lines: not the data's C0, the onset's C3
+PLANES = {"xz": "X-Z", "yz": "Y-Z"}
+
+
+def _labels(runs, labels):
+    if labels is None:
+        labels = [getattr(r, "label", None) or f"run {k + 1}" for k, r in enumerate(runs)]
+    if len(labels) != len(runs):
+        raise ValueError(f"{len(labels)} labels for {len(runs)} runs")
+    return list(labels)
+
+
+def positioning(ax, runs, component, labels=None, skill="pp1"):
+    """Fig. 3: the true task error `task_<skill>_<component>` of a point-to-point skill (the
+    tool point minus the target point, m: the tool's position relative to the target) in mm
+    against t (s), one colour a run.  Returns the lines."""
+    if component not in COMPONENTS:
+        raise ValueError(f"component '{component}': expected one of x, y, z")
+    lines = []
+    for k, (r, lab) in enumerate(zip(runs, _labels(runs, labels))):
+        y = 1000.0 * np.asarray(r[f"task_{skill}_{component}"], dtype=float)
+        lines += ax.plot(r["t"], y, color=colours(k), lw=1.3, label=lab)
+    ax.axhline(0.0, color="0.5", lw=0.8, zorder=0)
+    ax.set_xlabel("t (s)", fontsize=options.label)
+    ax.set_ylabel(f"tool − target, {component} (mm)", fontsize=options.label)
+    ax.tick_params(labelsize=options.tick)
+    return lines
+
+
+def rotations(tu):
+    """The rotation matrices (n, 3, 3) of theta-u vectors (n, 3) (rad), Rodrigues' formula."""
+    w = np.atleast_2d(np.asarray(tu, dtype=float))
+    theta = np.linalg.norm(w, axis=1)
+    safe = np.where(theta > 1e-15, theta, 1.0)
+    k = w / safe[:, None]
+    K = np.zeros((len(w), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
+    s, c = np.sin(theta)[:, None, None], (1.0 - np.cos(theta))[:, None, None]
+    return np.eye(3) + s * K + c * (K @ K)
+
+
+def edge_directions(run, edge):
+    """The tool edge (a vector in the tool frame, m) in the world at each row of a run: its
+    tool_tux, tool_tuy, tool_tuz (theta-u, world) applied to it, as unit vectors (n, 3)."""
+    tu = np.column_stack([np.asarray(run[f"tool_tu{a}"], dtype=float) for a in COMPONENTS])
+    d = rotations(tu) @ np.asarray(edge, dtype=float)
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
+def plane_angles(d):
+    """(angle with the world X-Z plane, angle with the Y-Z plane) (rad) of directions (n, 3):
+    the asin of their y and x components."""
+    d = np.atleast_2d(np.asarray(d, dtype=float))
+    d = d / np.linalg.norm(d, axis=1, keepdims=True)
+    return np.arcsin(np.clip(d[:, 1], -1, 1)), np.arcsin(np.clip(d[:, 0], -1, 1))
+
+
+def edge_angles(run, edge):
+    """Fig. 4's two angles (rad) of the tool edge at each row: with X-Z and with Y-Z."""
+    return plane_angles(edge_directions(run, edge))
+
+
+def alignment(ax, runs, edge, plane, labels=None, target=None):
+    """Fig. 4: the angle (deg) of the tool edge `edge` (tool frame) with the world plane
+    `plane` ("xz" or "yz") against t (s), one colour a run; `target`: the target edge (world),
+    whose angle is drawn dashed.  Returns the lines."""
+    if plane not in PLANES:
+        raise ValueError(f"plane '{plane}': expected xz or yz")
+    which = 0 if plane == "xz" else 1
+    lines = []
+    for k, (r, lab) in enumerate(zip(runs, _labels(runs, labels))):
+        a = edge_angles(r, edge)[which]
+        lines += ax.plot(r["t"], np.degrees(a), color=colours(k), lw=1.3, label=lab)
+    if target is not None:
+        goal = math.degrees(float(plane_angles(target)[which][0]))
+        lines.append(ax.axhline(goal, color="0.3", lw=1.0, ls="--", label="target edge"))
+    ax.set_xlabel("t (s)", fontsize=options.label)
+    ax.set_ylabel(f"angle with the {PLANES[plane]} plane (deg)", fontsize=options.label)
+    ax.tick_params(labelsize=options.tick)
+    return lines
+
+
+def error_histogram(ax, values, label, bins=20, marks=(), log=False, colour="C0"):
+    """A histogram of errors `values` (m) in mm; log: logarithmic bins and x axis.  marks:
+    [(value in m, label, line style)] drawn as vertical lines.  Returns (patches, lines)."""
+    v = 1000.0 * np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if log:
+        v = v[v > 0]
+        lo, hi = (float(v.min()), float(v.max())) if v.size else (1e-3, 1.0)
+        if hi <= lo:
+            lo, hi = lo / 2.0, hi * 2.0
+        bins = np.geomspace(lo, hi, int(bins) + 1) if np.isscalar(bins) else bins
+        ax.set_xscale("log")
+    _, _, patches = ax.hist(v, bins=bins, color=colour, alpha=0.55, label=label,
+                            histtype="stepfilled", edgecolor=colour)
+    lines = []
+    for k, (x, text, style) in enumerate(marks):
+        lines.append(ax.axvline(1000.0 * x, color=MARKS[k % len(MARKS)], ls=style, lw=1.3,
+                                label=text))
+    ax.set_ylabel("trials", fontsize=options.label)
+    ax.tick_params(labelsize=options.tick)
+    return patches, lines
+
+
+def overshoot_sweep(ax, x, overshoot, threshold, onset=None, marks=(), scale=1.0,
+                    floor=1e-12, label="overshoot"):
+    """Overshoot (a fraction of the start's task error) against a swept parameter x (drawn
+    times `scale`), log y: zeros at `floor` (hollow), the criterion `threshold` (dotted), the
+    simulated onset (solid) and marks [(x, label, style)] (x unscaled).  Returns the lines."""
+    x = scale * np.asarray(x, dtype=float)
+    o = np.asarray(overshoot, dtype=float)
+    order = np.argsort(x)
+    x, o = x[order], o[order]
+    shown = np.maximum(o, floor)
+    lines = ax.plot(x, shown, color="C0", lw=1.0, label=label)
+    over = o > threshold
+    lines += ax.plot(x[over], shown[over], "o", color="C0", ms=3.5)
+    lines += ax.plot(x[~over], shown[~over], "o", mfc="none", color="C0", ms=3.5,
+                     label=f"≤ {threshold:g} (0 drawn at {floor:g})")
+    ax.set_yscale("log")
+    lines.append(ax.axhline(threshold, color="0.4", ls=":", lw=1.0, label="criterion"))
+    if onset is not None:
+        lines.append(ax.axvline(scale * onset, color="C3", lw=1.6,
+                                label=f"simulated onset {scale * onset:.4g}"))
+    for k, (v, text, style) in enumerate(marks):
+        lines.append(ax.axvline(scale * v, color=MARKS[k % len(MARKS)], ls=style, lw=1.3,
+                                label=text))
+    ax.set_ylabel("overshoot (fraction of the start error)", fontsize=options.label)
+    ax.tick_params(labelsize=options.tick)
+    return lines
+
+
+def median_lines(ax, x, series, log=True):
+    """One line with markers per entry of series {label: y} over x (a study's medians
+    against its levels), log y.  Returns the lines."""
+    lines = []
+    for k, (label, y) in enumerate(series.items()):
+        lines += ax.plot(x, y, "o-", color=colours(k), lw=1.4, ms=5, label=label)
+    if log:
+        ax.set_yscale("log")
+    ax.tick_params(labelsize=options.tick)
+    return lines
+
+
+def trial_errors(ax, x, y, ok, box=None, labels=None, log=False):
+    """Each trial's two final errors (x, y) (drawn as given), a success (ok) filled, a failure
+    hollow; box (x_max, y_max): the success criterion, drawn dashed from the axes' lower
+    left; log: both axes logarithmic.  Returns the artists."""
+    x, y, ok = np.asarray(x, float), np.asarray(y, float), np.asarray(ok, bool)
+    if log:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    art = ax.plot(x[ok], y[ok], "o", color="C2", ms=5, label=f"success ({int(ok.sum())})")
+    art += ax.plot(x[~ok], y[~ok], "o", mfc="none", color="C3", ms=5,
+                   label=f"failure ({int((~ok).sum())})")
+    if box is not None:
+        bx, by = box
+        fx, fy = np.isfinite(x) & (x > 0), np.isfinite(y) & (y > 0)
+        x0 = min(float(x[fx].min()), bx) / 3.0 if log and fx.any() else (bx / 100 if log else 0.0)
+        y0 = min(float(y[fy].min()), by) / 3.0 if log and fy.any() else (by / 100 if log else 0.0)
+        art += ax.plot([x0, bx, bx], [by, by, y0], color="0.3", ls="--", lw=1.0,
+                       label="criterion")
+    if labels:
+        ax.set_xlabel(labels[0], fontsize=options.label)
+        ax.set_ylabel(labels[1], fontsize=options.label)
+    ax.tick_params(labelsize=options.tick)
+    return art

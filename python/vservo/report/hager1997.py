@@ -789,6 +789,7 @@ def fig_positioning(runs, labels, title):
 
 def section_setup(page, e3, data):
     g = e3["rig"]
+    step = step_size(data["e5_left"].params)
     noisy = [(d.sweep.file, float(d.params.param("stereo_rig.noise.sigma") or 0.0))
              for d in data.values()]
     noisy = [(n, s) for n, s in noisy if s > 0]
@@ -804,14 +805,16 @@ def section_setup(page, e3, data):
              f"(`robot.type: free_body`) is Hager's Cartesian velocity integrator: it executes "
              f"the commanded screw, at most {100 * g['max_speed']:g} cm/s. The controller "
              "(`controller.type: stereo_skill`, `sim/control/stereo_skill.cpp`, the primitives "
-             "in `sim/skills/`) servoes the stacked stereo image errors of its primitive skills "
+             "in `sim/skills/`; `docs/stereo-skills.md` describes it) servoes the stacked stereo image errors of its primitive skills "
              "(point-to-point, point-to-line, their compositions) with u = -k J⁺ e, J at the "
              "points triangulated with the nominal calibration. The errors judged here are the "
              "true ones (the scene, not the images): `task_error` is the largest primitive's "
              "kinematic error (m); `overshoot` the largest swing of the task error past the "
              "goal, along where it started, as a fraction of the start (0: never past).",
-             f"Underdamped means here: overshoot > {THRESHOLD:g}. Below that the values "
-             "(about 1e-10) are the integrator's rounding, not a swing. A sweep's onset is "
+             f"Underdamped means here: overshoot > {THRESHOLD:g}. A smaller value is either "
+             f"the integrator's rounding (up to about {ROUNDING:g}, at any value of the swept "
+             "parameter) or the tiny swing of a loop just past its critical gain, whose "
+             "dominant roots are barely complex. A sweep's onset is "
              "its first value past which the runs are underdamped; it is known to one step of "
              f"the swept grid. A prediction is called reproduced within {pct(TOLERANCE)} or "
              "one grid step.",
@@ -820,7 +823,8 @@ def section_setup(page, e3, data):
              "the Zebra Zero's backlash and hysteresis and its kinematic errors (the body "
              "executes the commanded screw exactly; the PUMA run below adds an arm's dynamics "
              "but no kinematic error), the resolved-rate controller other than as a part of the "
-             "delay, and the operator's hand: the paper's \"jostled target\" is a 1 mm step, "
+             "delay, and the operator's hand: the paper's \"jostled target\" is a "
+             f"{mm(step, 2)} mm step, "
              "its cameras turned by hand are set angles, its \"observably underdamped\" is an "
              "overshoot criterion. The trackers' noise (`stereo_rig.noise.sigma`, before the "
              "rounding) is modelled only where a scenario sets it: "
@@ -1414,12 +1418,25 @@ def success_text(ts):
     if failed:
         text += (f"; the simulator stopped {count(len(failed), 'trial')} ("
                  + listing(f"run {t.run}: {t.failure}" for t in failed) + ")")
-        at0 = n - len(started)
+        at0 = [t for t in failed if not t.values]
+        outside = sum("outside the image" in t.failure for t in at0)
         if at0:
-            text += (f"; {at0} of them at t = 0, a tracked point outside an image of the "
-                     "randomly miscalibrated rig, which an operator would have re-aimed: "
-                     f"{ok} of {len(started)} of the trials that started succeed")
+            text += (f"; {len(at0)} of them at t = 0"
+                     + (", a tracked point outside an image of the randomly miscalibrated rig "
+                        "(which an operator would have re-aimed)" if outside == len(at0) else "")
+                     + f": {ok} of the {len(started)} trials that started succeed")
     return text + "."
+
+
+CAUSES = (("outside the image", "a point out of an image"),
+          ("singular configuration", "a singular configuration"))
+
+
+def causes(ts):
+    """The kinds of the failures' reasons, as a phrase ('a point out of an image or ...')."""
+    kinds = [what for key, what in CAUSES if any(key in t.failure for t in ts)]
+    other = any(not any(key in t.failure for key, _ in CAUSES) for t in ts)
+    return " or ".join(kinds + (["another stop"] if other else []))
 
 
 def claim_rate(ts):
@@ -1498,15 +1515,15 @@ def section_apps(page, sd, fl, st):
     started_fail = [t for t in ts if t.failed and not t.values]
     if over:
         page.add(f"{count(len(over), 'trial')} end{'s' if len(over) == 1 else ''} beyond the "
-                 f"criterion (up to "
-                 f"{mm(max(t.values['task'] for t in over))} mm); in {edge} of them the larger "
+                 f"criterion (up to {mm(max(t.values['task'] for t in over))} mm); in "
+                 f"{'all ' if edge == len(over) and edge > 1 else ''}{edge} of them the larger "
                  "error is the second corner's, T's distance to the slot's line.")
     verdict = (("reproduced" if claim_rate(ts) >= CRITERIA["most"] else "differs")
                + f": {sum(t.ok for t in ts)} of {len(ts)} inserted"
                + (f", task error median {mm(float(np.median(errs)))} mm, max "
                   f"{mm(float(errs.max()))} mm" if errs.size else "")
                + (f"; {count(len(over), 'trial')} beyond the slot's clearance" if over else "")
-               + (f"; {len(started_fail)} could not start (a point outside an image of the "
+               + (f"; {len(started_fail)} could not start ({causes(started_fail)} of the "
                   "randomly miscalibrated rig)" if started_fail else "")
                + "; mistracking, the paper's cause, is not modelled")
     page.verdict("E7 floppy (V-D.2)", "missed the slot once over several trials",
@@ -1540,8 +1557,8 @@ def section_apps(page, sd, fl, st):
     verdict = (f"{head}: {sum(t.ok for t in ts)} of {len(ts)} stacked"
                + (f"; the converged trials within {mm(float(pos.max()))} mm and "
                   f"{deg(float(rot.max()))}°" if conv else "")
-               + (f"; {sum(t.failed for t in others)} stopped by the simulator (a point out of "
-                  "an image or a singular configuration under the random calibration error)"
+               + (f"; {sum(t.failed for t in others)} stopped by the simulator "
+                  f"({causes([t for t in others if t.failed])})"
                   if any(t.failed for t in others) else "")
                + (f", {sum(not t.failed for t in others)} did not reach the goal"
                   if any(not t.failed for t in others) else ""))

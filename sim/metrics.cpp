@@ -78,18 +78,11 @@ void accumulate_servo(ServoMetrics& sm, const Model& model, const State& s) {
 }
 
 // (servo memory: the law's updates; true task errors, tool pose) => skill
-void accumulate_skill(SkillMetrics& k, const Model& model, const State& s) {
+void accumulate_skill(SkillMetrics& k, const State& s) {
   const ServoMemory& sv = s.servo;
   const bool first = !k.enabled;
   k.enabled = true;
-  if (first) {
-    k.task_initial = s.task_true;
-    k.depth_axis = model.skill.depth_axis;
-    k.calibration_rotation = std::max(model.skill.calibration_rotation[0], model.skill.calibration_rotation[1]);
-    k.calibration_translation = std::max(model.skill.calibration_translation[0], model.skill.calibration_translation[1]);
-    for (std::size_t i = 0; i < model.skill.skills.size() && k.point_to_point < 0; ++i)
-      if (model.skill.skills[i]->type() == skills::SkillType::point_to_point) k.point_to_point = static_cast<int>(i);
-  }
+  if (first) k.task_initial = s.task_true;
   k.task_final = s.task_true;
   const double e0 = k.task_initial.squaredNorm();
   if (e0 > 0.0) k.overshoot = std::max(k.overshoot, -s.task_true.dot(k.task_initial) / e0);
@@ -106,19 +99,29 @@ void accumulate_skill(SkillMetrics& k, const Model& model, const State& s) {
 
 }  // namespace
 
+void start_skill_metrics(SkillMetrics& k, const Model& model) {
+  const SkillTask& t = model.skill;
+  k.depth_axis = t.depth_axis;
+  k.calibration_rotation = std::max(t.calibration_rotation[0], t.calibration_rotation[1]);
+  k.calibration_translation = std::max(t.calibration_translation[0], t.calibration_translation[1]);
+  for (std::size_t i = 0; i < t.skills.size() && k.point_to_point < 0; ++i)
+    if (t.skills[i]->type() == skills::SkillType::point_to_point) k.point_to_point = static_cast<int>(i);
+}
+
 double SkillMetrics::task_error() const {
+  if (!enabled) return std::numeric_limits<double>::quiet_NaN();  // not one step run
   double worst = 0.0;
   for (int i = 0; i + 3 <= task_final.size(); i += 3) worst = std::max(worst, task_final.segment<3>(i).norm());
   return worst;
 }
 
 double SkillMetrics::depth_error() const {
-  if (point_to_point < 0) return std::numeric_limits<double>::quiet_NaN();
+  if (point_to_point < 0 || !enabled) return std::numeric_limits<double>::quiet_NaN();
   return std::abs(task_final.segment<3>(3 * point_to_point).dot(depth_axis));
 }
 
 double SkillMetrics::lateral_error() const {
-  if (point_to_point < 0) return std::numeric_limits<double>::quiet_NaN();
+  if (point_to_point < 0 || !enabled) return std::numeric_limits<double>::quiet_NaN();
   const Vec3 e = task_final.segment<3>(3 * point_to_point);
   return (e - e.dot(depth_axis) * depth_axis).norm();
 }
@@ -133,7 +136,7 @@ double ServoMetrics::rotation_error() const {
 
 void accumulate(Metrics& m, const Model& model, const State& s) {
   if (model.servo.camera >= 0) accumulate_servo(m.servo, model, s);
-  if (model.skill.enabled) accumulate_skill(m.skill, model, s);
+  if (model.skill.enabled) accumulate_skill(m.skill, s);
   ++m.samples;
   m.dt = model.sim.dt;
   m.t_last = s.t;

@@ -32,7 +32,7 @@ struct ServoMetrics {
 // A stereo-skill run's outcome (docs/stereo-skills.md#metrics), from the true scene: each
 // primitive's task error (the kinematic constraint it enforces, m), the tool's path.
 struct SkillMetrics {
-  bool enabled = false;
+  bool enabled = false;        // a step was measured (false: the run failed before its first)
   long iterations = -1;        // index k of the last control update
   bool converged = false;
   double t_converged = -1.0;   // s; -1: not converged
@@ -83,6 +83,10 @@ struct Metrics {
   JointVec settling_time() const;
   JointVec saturated_time() const;  // s
 };
+
+// (the model's skill task) => what a stereo-skill run's metrics know before its first step:
+// the calibration error's size, the depth axis, the first point_to_point
+void start_skill_metrics(SkillMetrics& k, const Model& model);
 
 // (e, ref.q, q, tau_cmd, tau, t) => metrics
 void accumulate(Metrics& m, const Model& model, const State& s);

@@ -271,6 +271,7 @@ long step_count(const Model& m) {
 RunResult run(const Model& m, long log_every, const std::function<void(const State&)>& on_row) {
   RunResult result;
   result.metrics = Metrics(m.dof());
+  if (m.skill.enabled) start_skill_metrics(result.metrics.skill, m);  // known before any step
   State s = initial_state(m);
   const long n = step_count(m);
   for (long k = 0; k < n; ++k) {

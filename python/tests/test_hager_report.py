@@ -273,11 +273,21 @@ def test_e6_e8_success_recomputed_from_the_final_poses(report):
               <= math.radians(2) and not r.failed)
         assert row["tip to axis (mm)"] == mm(lateral)
         assert row["success"] == ("yes" if ok else "no")
-    # floppy: the task error within half the slot's clearance
+    # floppy: both corners across the slot (perpendicular to P->Q and to the rig's direction)
+    # within half the slot's clearance
+    params = manifest(d, "floppy")
+    P, Q = world(scene(params, "P")), world(scene(params, "Q"))
+    n = np.cross(Q - P, params["stereo_rig"]["direction"])
+    n /= np.linalg.norm(n)
     rows = tables(text, "## E7:")[0][1]
     s = summary(d, "floppy")
     for row, (_, r) in zip(rows, s.iterrows()):
-        ok = r.task_error < 0.5 * (4e-3 - 2.5e-3) and not r.failed
+        if not sidecar(d, "floppy", int(r.run))["rows"]:
+            assert row["success"] == "no"
+            continue
+        last = trace(d, "floppy", int(r.run)).iloc[-1]
+        across = max(abs(n @ np.array([last[f"task_slot_{k}_{a}"] for a in "xyz"])) for k in (1, 2))
+        ok = across < 0.5 * (4e-3 - 2.5e-3) and not r.failed
         assert row["success"] == ("yes" if ok else "no"), row
     # stacking: the tool frame onto the target's frame, 3 mm and 2 degrees
     pose = scene(manifest(d, "stacking"), "P")["pose"]

@@ -1,9 +1,11 @@
 # Hager 1997's floppy-disk insertion (IV-B.2, V-D.2): the disk's corner S onto the slot's end P
 # and a second corner T of its front edge onto the slot's line P-Q (a positioned alignment).
 # The cameras were moved and turned for a better view of the slot without recalibrating: each
-# true camera is off its nominal pose by a random turn (2 degrees per axis) and shift (2 cm
-# per axis), drawn from the seed. The disk is 2.5 mm thick, the slot 4 mm wide: the insertion
-# succeeds when the disk's corner and edge are within 0.75 mm of the slot's line.
+# true camera is off its nominal pose by a random turn (1 degree per axis) and shift (1 cm
+# per axis), drawn from the seed. The drive's face looks at the cameras (the disk goes in
+# along -x); the disk is 2.5 mm thick, the slot 4 mm wide: the insertion succeeds when both
+# corners are within 0.75 mm of the slot's line across the slot (along (0, 0.5, -0.866),
+# perpendicular to the slot and to the insertion).
 name: hager_floppy
 description: "Hager 1997 V-D.2: floppy disk into a drive slot, positioned alignment, uncalibrated cameras"
 robot:
@@ -20,7 +22,7 @@ stereo_rig:
   digitise: true
   noise: {sigma: 0.2}         # px, the trackers' localisation noise (before rounding)
   error:
-    random: {rotation: 0.035, translation: 0.02}   # rad, m: per axis, per camera
+    random: {rotation: 0.0175, translation: 0.01}   # rad, m: per axis, per camera
 scene:
   - {name: S, point: [0, 0, 0], frame: body}          # the disk's front corner
   - {name: T, point: [0, 0.078, 0.045], frame: body}  # 9 cm along its front edge

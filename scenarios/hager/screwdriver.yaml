@@ -5,7 +5,8 @@
 # alignment's null space once the alignment error is small, until the tip is on the head.
 # As in the experiment the cameras were moved to 50 cm with a 20 cm baseline and the 80 cm /
 # 30 cm calibration kept: the true rig is 30 cm nearer and its baseline 10 cm shorter. The
-# rotation centre is the tip, so aligning does not move it. 12 Hz with control.
+# rotation centre is the tip, so aligning does not move it. 12 Hz with control. Each seed adds a
+# random turn (0.5 degree per axis) and shift (5 mm) of each camera and the trackers' noise.
 name: hager_screwdriver
 description: "Hager 1997 V-D.1: screwdriver onto a screw, alignment + approach, 50 cm rig run on the 80 cm calibration"
 robot:
@@ -20,9 +21,11 @@ stereo_rig:
   focal_length: [1250, 1250]  # px: 12.5 mm / 0.01 mm
   frame_rate: 12              # Hz
   digitise: true
+  noise: {sigma: 0.2}         # px, the trackers' localisation noise (before rounding)
   error:
     distance: -0.30           # m: the true cameras 50 cm from the screw
     baseline: -0.10           # m: the true baseline 20 cm
+    random: {rotation: 0.0087, translation: 0.005}   # rad, m: per axis, per camera
 scene:
   - {name: A, point: [0, 0, 0], frame: body}      # the screwdriver's tip (the body's origin)
   - {name: B, point: [0, 0, 0.04], frame: body}   # 4 cm up the shaft
@@ -43,9 +46,9 @@ controller:
     speed: 0.01               # m/s at most
     gain: 1.0                 # 1/s
     when_e_below: 2.0e-3      # normalised: move down only once aligned (about 2.5 px)
-    tolerance: 2.0e-4         # m
+    tolerance: 5.0e-4         # m
   stop:
-    e_norm: 2.0e-5
+    e_norm: 1.0e-3            # about a pixel: the trackers' noise keeps |e| above a few tenths of one
 initial:
   q: [0.48, 0.02, 0.125, 0.2, -0.15, 0.0]   # the tip 2.5 cm above, 3 cm aside; the shaft tilted 14 degrees
 simulation:

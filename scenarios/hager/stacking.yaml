@@ -3,7 +3,8 @@
 # disk's corner P and edge point S, its second edge M (A to C) through the target's point T:
 # three line-to-point skills, 6 degrees of freedom. The disks are tilted (30 degrees about x,
 # -40 about y) so that no edge lies near an epipolar plane (the edges along the baseline would).
-# 7 Hz with tracking and control; random calibration errors as for the floppy insertion.
+# 7 Hz with tracking and control; random calibration errors (1 degree, 1 cm per axis and
+# camera) and tracker noise as for the floppy insertion.
 name: hager_stacking
 description: "Hager 1997 V-D.3: stacking one disk on another, rigid link of three line-to-point skills, 7 Hz"
 robot:
@@ -20,7 +21,7 @@ stereo_rig:
   digitise: true
   noise: {sigma: 0.2}         # px
   error:
-    random: {rotation: 0.035, translation: 0.02}   # rad, m: per axis, per camera
+    random: {rotation: 0.0175, translation: 0.01}   # rad, m: per axis, per camera
 scene:
   - {name: A, point: [0, 0, 0], frame: body}       # the tool disk's corner
   - {name: B, point: [0.09, 0, 0], frame: body}    # along its first bottom edge

@@ -641,7 +641,7 @@ class Trial:
     ok: bool
 
 
-def trials(d, judge):
+def trials(d, judge, columns=TOOL_COLS):
     """Each trial of an application's sweep: its final pose judged by judge(run, i, sidecar)
     -> (values, ok); a failed run (the modelled system stopped) is a failure."""
     out = []
@@ -649,7 +649,7 @@ def trials(d, judge):
     for i, run_id in enumerate(d.runs):
         meta = d.sidecar(int(run_id))
         m = meta.get("metrics") or {}
-        trace = d.trace(int(run_id), TOOL_COLS)
+        trace = d.trace(int(run_id), columns)
         values, ok = ({}, False) if trace is None else judge(trace, i, meta)
         out.append(Trial(int(run_id), d.text("seed")[i], bool(failed[i]),
                          str(m.get("failure") or ""), bool(conv[i]), values,
@@ -681,18 +681,33 @@ def screwdriver_measure(d):
                          float(d.param("stereo_rig.error.baseline")))}
 
 
+def slot_width_direction(params):
+    """The unit vector across the slot: perpendicular to the slot's line P->Q and to the
+    insertion direction (into the drive, whose face looks at the cameras: minus the rig's
+    `direction`)."""
+    P, Q = (world_point(scene_item(params, k)) for k in ("P", "Q"))
+    toward = np.asarray(params.param("stereo_rig.direction") or [1.0, 0.0, 0.0], float)
+    n = np.cross(Q - P, toward)
+    return n / np.linalg.norm(n)
+
+
 def floppy_measure(d):
     clearance = 0.5 * (paper("e7_slot") - paper("e7_disk"))
     err = d.num("task_error")
+    n = slot_width_direction(d.params)
+    columns = TOOL_COLS + [f"task_slot_{k}_{a}" for k in (1, 2) for a in "xyz"]
 
     def judge(run, i, meta):
-        # the primitives' true errors (point-to-point of the corner, point-to-line of the edge)
-        parts = ((meta.get("metrics") or {}).get("skill") or {}).get("task_errors") or {}
-        v = {"task": float(err[i])}
-        v.update({f"part{k}": float(parts[key]) for k, key in enumerate(sorted(parts))})
-        return v, float(err[i]) < clearance
+        # each primitive's true error (the corner S to P; the corner T off the slot's line)
+        # across the slot: the disk enters when both are within the clearance; along the slot
+        # and along the insertion the error does not stop it
+        across = [abs(float(n @ np.array([run[f"task_slot_{k}_{a}"][-1] for a in "xyz"])))
+                  for k in (1, 2)]
+        v = {"task": float(err[i]), "part0": across[0], "part1": across[1], "across": max(across)}
+        return v, max(across) < clearance
 
-    return {"trials": trials(d, judge), "clearance": clearance, "random": randomness(d)}
+    return {"trials": trials(d, judge, columns), "clearance": clearance, "random": randomness(d),
+            "width": n}
 
 
 def stacking_measure(d):
@@ -1457,7 +1472,9 @@ def section_apps(page, sd, fl, st):
              f"{mm(CRITERIA['screw_along'], 0)} mm of the head's top S along it, the shaft "
              f"(A->B, the tool's z) within {deg(CRITERIA['screw_angle'], 0)}° of the screw's "
              "axis (T->S);\n"
-             f"- floppy: `task_error` (the larger of the two primitives' true errors) below "
+             f"- floppy: both corners' true errors across the slot (along "
+             f"({', '.join(f'{x:.3f}' for x in fl['width'])}), perpendicular to the slot's line "
+             "and to the insertion into the drive, whose face looks at the cameras) below "
              f"{mm(fl['clearance'], 2)} mm, half the slot's clearance "
              f"(({mm(paper('e7_slot'), 0)} - {mm(paper('e7_disk'), 1)}) / 2 mm);\n"
              f"- stacking: the tool frame within {mm(CRITERIA['stack_position'], 0)} mm and "
@@ -1504,23 +1521,23 @@ def section_apps(page, sd, fl, st):
              "`scenarios/hager/floppy.yaml`: a positioned alignment of the disk's corner S onto "
              "the slot's end P and of a second corner T onto the slot's line, "
              f"{random_text(fl['random'])}.",
-             trial_table(ts, [("corner S to P (mm)", lambda v: mm(v.get("part0"))),
-                              ("corner T to the slot's line (mm)", lambda v: mm(v.get("part1"))),
-                              ("task error (mm)", lambda v: mm(v["task"]))]),
+             trial_table(ts, [("corner S across the slot (mm)", lambda v: mm(v.get("part0"))),
+                              ("corner T across the slot (mm)", lambda v: mm(v.get("part1"))),
+                              ("task error, all directions (mm)", lambda v: mm(v["task"]))]),
              success_text(ts))
     ran = [t for t in ts if t.values and not t.failed]
     over = [t for t in ran if not t.ok]
-    errs = np.array([t.values["task"] for t in ran])
+    errs = np.array([t.values["across"] for t in ran])
     edge = sum(t.values.get("part1", 0.0) > t.values.get("part0", 0.0) for t in over)
     started_fail = [t for t in ts if t.failed and not t.values]
     if over:
         page.add(f"{count(len(over), 'trial')} end{'s' if len(over) == 1 else ''} beyond the "
-                 f"criterion (up to {mm(max(t.values['task'] for t in over))} mm); in "
-                 f"{'all ' if edge == len(over) and edge > 1 else ''}{edge} of them the larger "
-                 "error is the second corner's, T's distance to the slot's line.")
+                 f"criterion (up to {mm(max(t.values['across'] for t in over))} mm across the "
+                 f"slot); in {'all ' if edge == len(over) and edge > 1 else ''}{edge} of them the "
+                 "larger error is the second corner's, T's.")
     verdict = (("reproduced" if claim_rate(ts) >= CRITERIA["most"] else "differs")
                + f": {sum(t.ok for t in ts)} of {len(ts)} inserted"
-               + (f", task error median {mm(float(np.median(errs)))} mm, max "
+               + (f", the error across the slot median {mm(float(np.median(errs)))} mm, max "
                   f"{mm(float(errs.max()))} mm" if errs.size else "")
                + (f"; {count(len(over), 'trial')} beyond the slot's clearance" if over else "")
                + (f"; {len(started_fail)} could not start ({causes(started_fail)} of the "
@@ -1578,8 +1595,8 @@ def draw_apps(sd, fl, st):
     titled(a, f"E6 screwdriver: {len(sd['trials'])} trials")
     ts = fl["trials"]
     x = np.arange(len(ts))
-    HP.trial_errors(b, x, [1000 * t.values["task"] if t.values else np.nan for t in ts],
-                    [t.ok for t in ts], labels=("trial", "final task error (mm)"))
+    HP.trial_errors(b, x, [1000 * t.values["across"] if t.values else np.nan for t in ts],
+                    [t.ok for t in ts], labels=("trial", "final error across the slot (mm)"))
     b.axhline(1000 * fl["clearance"], color="0.3", ls="--", lw=1.0, label="criterion")
     titled(b, f"E7 floppy: {len(ts)} trials")
     ts = [t for t in st["trials"] if t.values]

@@ -207,14 +207,17 @@ void add_skill_columns(const StereoSkillLaw& law, std::vector<Column>& cols) {
   };
   add("iteration", "1", "index k of the control update this row's screw comes from",
       [](const State& s, int) { return static_cast<double>(s.servo.iteration); });
-  add("e_norm", "1", "|e|, Euclidean norm of the stacked image error (normalised image units)",
+  add("e_norm", law.params().feedback == SkillFeedback::position ? "m" : "1",
+      "|e|, Euclidean norm of the stacked error (image: normalised units; position-based: m)",
       [](const State& s, int) { return s.servo.e_norm; });
   int row = 0;
+  const bool position = law.params().feedback == SkillFeedback::position;  // 3 rows a skill, m
   for (const SkillEntry& e : law.params().skills)
-    for (const std::string& c : e.skill->components())
-      add("e_" + e.name + "_" + c, "1",
-          c[0] == 'd' ? "signed point-line distance in camera 0 or 1 (normalised units)"
-                      : "tool minus target image coordinate, camera 0 or 1 (normalised units)",
+    for (const std::string& c : position ? std::vector<std::string>{"x", "y", "z"} : e.skill->components())
+      add("e_" + e.name + "_" + c, position ? "m" : "1",
+          position      ? "the position-based error, world axes (the tool from the kinematics, the target triangulated)"
+          : c[0] == 'd' ? "signed point-line distance in camera 0 or 1 (normalised units)"
+                        : "tool minus target image coordinate, camera 0 or 1 (normalised units)",
           [](const State& s, int k) { return k < s.servo.e.size() ? s.servo.e[k] : 0.0; }, row++);
   static constexpr const char* kAxis[] = {"_x", "_y", "_z"};
   for (std::size_t k = 0; k < law.params().skills.size(); ++k)

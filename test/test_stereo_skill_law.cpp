@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "io/csv_writer.hpp"
 #include "io/scenario.hpp"
 #include "sim/control/stereo_skill.hpp"
 #include "sim/camera/pinhole_model.hpp"
@@ -282,6 +283,26 @@ TEST_CASE("the PUMA 560 carries the tool point onto the target through its dynam
   for (int j = 0; j < 6; ++j) CHECK(r.metrics.saturated_time()[j] == 0.0);
 }
 
+TEST_CASE("the trace's skill columns follow the feedback: image rows in normalised units, the comparator's in m",
+          "[stereo_skill]") {
+  const auto unit_of = [](const Model& m, const std::string& name) {
+    for (const Column& c : csv_columns(m))
+      if (c.name == name) return std::string(c.unit);
+    return std::string("absent");
+  };
+  const Model image = scenario_from_text(kPointToPoint, "fixture.yaml").model;
+  const Model position = scenario_from_text(kPointToPoint, "fixture.yaml", {"controller.feedback=position"}).model;
+  for (const char* c : {"e_pp1_x0", "e_pp1_y0", "e_pp1_x1", "e_pp1_y1", "e_norm"}) CHECK(unit_of(image, c) == "1");
+  CHECK(unit_of(image, "e_pp1_x") == "absent");
+  for (const char* c : {"e_pp1_x", "e_pp1_y", "e_pp1_z", "e_norm"}) CHECK(unit_of(position, c) == "m");
+  CHECK(unit_of(position, "e_pp1_x0") == "absent");
+  // the comparator's rows are its error, S (kinematics) - P (triangulated): exact calibration,
+  // so S - P itself, the true task error
+  const Trace tr = run_trace(kPointToPoint, {"controller.feedback=position"});
+  REQUIRE(tr.updates.size() > 2);
+  CHECK((tr.updates[1].e.head<3>() - tr.updates[1].task).norm() < 1e-12);
+}
+
 TEST_CASE("stereo_skill and stereo_rig bad input: one line naming the file, line and key", "[stereo_skill]") {
   const auto err = [&](const std::string& yaml, const std::vector<std::string>& sets = {}) {
     return test::error_of(yaml, sets);
@@ -308,6 +329,11 @@ TEST_CASE("stereo_skill and stereo_rig bad input: one line naming the file, line
       {{"stereo_rig.error.tilt=0.1"}, "stereo_rig.error.tilt: unknown key"},
       {{"stereo_rig.up=[1, 0, 0]"}, "stereo_rig.up: expected `up` and `direction` non-zero and not parallel"},
       {{"stereo_rig.names=[left, left]"}, "the name 'left' is taken"},
+      {{"controller.feedback=position", "controller.skills=[" + std::string(
+            "{tool: S, target: P}, {tool: S, target: Q}, {tool: T, target: P}, {tool: T, target: Q}, "
+            "{tool: S, target: P}, {tool: S, target: Q}, {tool: T, target: P}, {tool: T, target: Q}, "
+            "{tool: S, target: P}, {tool: S, target: Q}, {tool: T, target: P}]")},
+       "33 error rows (1 to 32)"},
       {{"scene.0.jitter=0.01"}, "scene[0].jitter: jitter places a point of the world target at random: this feature is not one"},
   };
   const std::string base = R"(robot: {type: free_body}

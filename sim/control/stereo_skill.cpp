@@ -96,6 +96,8 @@ StereoSkillLaw::StereoSkillLaw(std::shared_ptr<const RobotModel> nominal, std::s
   }
   for (std::size_t i = 0; i < used.size(); ++i)
     if (used[i]) points_.push_back(static_cast<int>(i));
+  // the position-based comparator has 3 rows a skill
+  if (p_.feedback == SkillFeedback::position) rows_ = 3 * static_cast<int>(p_.skills.size());
   if (rows_ == 0 || rows_ > kMaxTaskRows)
     throw std::invalid_argument("stereo_skill: " + std::to_string(rows_) + " error rows (1 to " +
                                 std::to_string(kMaxTaskRows) + ")");
@@ -153,9 +155,7 @@ void StereoSkillLaw::update(const CameraImage& left, const CameraImage& right, R
 
   ServoVec e;
   TaskMatrix J;
-  int rows = 0;
-  for (const SkillEntry& s : p_.skills) rows += p_.feedback == SkillFeedback::image ? s.skill->rows() : 3;
-  e.resize(rows), J.resize(rows, 6);
+  e.resize(rows_), J.resize(rows_, 6);
   int r = 0;
   skills::Rows es;
   skills::RowsJ Js;

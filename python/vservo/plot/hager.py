@@ -73,8 +73,8 @@ def eigen_map(ax, result, colorbar=True):
     over = (r.code == 2).astype(float)
     underdamping = _contour(ax, x, y, over, 0.5, colors="black", linewidths=1.3,
                             linestyles="--")
-    ax.set_xlabel("vergence error  θ̂ − θ (deg)", fontsize=options.label)
-    ax.set_ylabel("baseline error  l̂ − l (cm)", fontsize=options.label)
+    ax.set_xlabel(r"vergence error  $\hat\theta - \theta$ (deg)", fontsize=options.label)
+    ax.set_ylabel(r"baseline error  $\hat l - l$ (cm)", fontsize=options.label)
     ax.tick_params(labelsize=options.tick)
     panel_title(ax, f"min Re eig M at P = {_fmt_point(r.point)}, l = {100 * r.l:g} cm, "
                     f"θ = {math.degrees(r.theta):g}°\nk = {r.k:g} 1/s, T = {1000 * r.T:.4g} ms, "
@@ -140,7 +140,7 @@ def stable_region(ax, l, theta, l_hat, theta_hat, xs=None, ys=None):
                          label="eq. 53 as printed", zorder=3)
         cy, R = _h.disc_boundary(l, theta_hat)
         lines += ax.plot(R * np.cos(a), cy + R * np.sin(a), color="C0", lw=1.6, ls=":",
-                         label="corrected: the disc on 2|θ̂|", zorder=3)
+                         label=r"corrected: the disc on $2|\hat\theta|$", zorder=3)
     lines += ax.plot([-s, s], [0.0, 0.0], "ks", ms=5, label="camera centres", clip_on=False,
                      zorder=4)
     ax.set_xlim(xs.min(), xs.max())
@@ -149,8 +149,8 @@ def stable_region(ax, l, theta, l_hat, theta_hat, xs=None, ys=None):
     ax.set_xlabel("x (m)", fontsize=options.label)
     ax.set_ylabel("y (m)", fontsize=options.label)
     ax.tick_params(labelsize=options.tick)
-    panel_title(ax, f"stable set: l = {100 * l:g} cm, θ = {math.degrees(theta):g}°, "
-                    f"l̂ = {100 * l_hat:g} cm, θ̂ = {math.degrees(theta_hat):g}°")
+    panel_title(ax, f"stable set: $l$ = {100 * l:g} cm, $\\theta$ = {math.degrees(theta):g}°, "
+                    f"$\\hat l$ = {100 * l_hat:g} cm, $\\hat\\theta$ = {math.degrees(theta_hat):g}°")
     handles = [Line2D([], [], color=STABLE, lw=6, label="stable"),
                Line2D([], [], color=UNSTABLE, lw=6, label="unstable"),
                Line2D([], [], color="black", lw=1.0, label="min Re eig M = 0")] + lines

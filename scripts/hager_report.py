@@ -30,54 +30,17 @@ Exit codes: 0 done; 1 a run failed, a file is missing or cannot be written (one 
 stderr); 2 bad command line, or numpy or matplotlib is not installed (one line on stderr);
 130 interrupted. Importing the module has no side effect.
 """
-import os
-import shutil
 import sys
 
 import mpl_env
 
 PROG = "hager_report.py"
-SOURCE = os.path.dirname(mpl_env.SOURCE)  # the checkout's top folder
-
-
-def build_parser():
-    p = mpl_env.parser(PROG, description=__doc__)
-    p.add_argument("--sim", metavar="PATH", help="the vservo-sim binary")
-    p.add_argument("--runs", metavar="DIR", default="runs/hager", help="runs folder")
-    p.add_argument("--doc", metavar="FILE", default="docs/hager1997.md", help="page written")
-    p.add_argument("--figures", metavar="DIR", default="docs/figures/hager", help="PNG folder")
-    p.add_argument("--quick", action="store_true", help="a few runs of each sweep")
-    p.add_argument("-j", "--jobs", metavar="N", type=mpl_env.whole_number(1), default=2,
-                   help="parallel runs of a sweep")
-    return p
-
-
-def simulator(path):
-    """--sim, else this checkout's build/vservo-sim, else vservo-sim on PATH (None: none)."""
-    if path:
-        return path
-    built = os.path.join(SOURCE, "build", "vservo-sim")
-    return built if os.access(built, os.X_OK) else shutil.which("vservo-sim")
 
 
 def main(argv=None):
-    mpl_env.require(PROG)
-    args = build_parser().parse_args(argv)
-    sim = simulator(args.sim)
-    if not sim:
-        return mpl_env.fail(PROG, "no simulator: build it (scripts/setup.sh) or give --sim PATH",
-                            1)
-    mpl_env.plot(PROG)  # this checkout's python/ first on sys.path
-    from vservo.report import hager1997 as report
-
-    def work():
-        n, runs = report.make(SOURCE, sim, args.runs, args.doc, args.figures, args.quick,
-                              args.jobs)
-        print(f"{PROG}: {runs} runs in {args.runs}, {n} figures in {args.figures}; wrote "
-              f"{args.doc}")
-        return 0
-
-    return mpl_env.guarded(PROG, work, {report.ReportError: 1}, "interrupted")
+    return mpl_env.report_main(PROG, argv, __doc__, "hager1997", runs="runs/hager", doc="docs/hager1997.md",
+                               figures="docs/figures/hager", quick_help="a few runs of each sweep",
+                               jobs=2, jobs_flags=("-j", "--jobs"))
 
 
 if __name__ == "__main__":

@@ -89,3 +89,41 @@ def guarded(prog, work, errors, interrupted="interrupted, nothing written"):
     except KeyboardInterrupt:
         sys.stderr.write(f"{prog}: {interrupted}\n")
         return 130
+
+
+def report_main(prog, argv, description, module, runs, doc, figures, quick_help, jobs, jobs_flags):
+    """The command line of a report script (scripts/*_report.py): --sim, --runs, --doc,
+    --figures, --quick, the jobs flag; runs vservo.report.MODULE.make with the checkout's top
+    folder and prints what it wrote. Exit codes as the scripts' docstrings say."""
+    import shutil
+
+    top = os.path.dirname(SOURCE)
+    require(prog)
+    p = parser(prog, description=description)
+    p.add_argument("--sim", metavar="PATH", help="the vservo-sim binary")
+    p.add_argument("--runs", metavar="DIR", default=runs, help="runs folder")
+    p.add_argument("--doc", metavar="FILE", default=doc, help="page written")
+    p.add_argument("--figures", metavar="DIR", default=figures, help="PNG folder")
+    p.add_argument("--quick", action="store_true", help=quick_help)
+    p.add_argument(*jobs_flags, dest="jobs", metavar="N", type=whole_number(1), default=jobs,
+                   help="parallel runs of a sweep")
+    args = p.parse_args(argv)
+    # --sim, else this checkout's build/vservo-sim, else vservo-sim on PATH
+    sim = args.sim
+    if not sim:
+        built = os.path.join(top, "build", "vservo-sim")
+        sim = built if os.access(built, os.X_OK) else shutil.which("vservo-sim")
+    if not sim:
+        return fail(prog, "no simulator: build it (scripts/setup.sh) or give --sim PATH", 1)
+    plot(prog)  # this checkout's python/ first on sys.path
+    import importlib
+
+    report = importlib.import_module("vservo.report." + module)
+
+    def work():
+        n, count = report.make(top, sim, args.runs, args.doc, args.figures, args.quick, args.jobs)
+        print(f"{prog}: {count} runs in {args.runs}, {n} figures in {args.figures}; wrote "
+              f"{args.doc}")
+        return 0
+
+    return guarded(prog, work, {report.ReportError: 1}, "interrupted")

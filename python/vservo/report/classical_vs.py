@@ -14,8 +14,6 @@ command line).
 
 import math
 import os
-import shutil
-import subprocess
 import sys
 from dataclasses import dataclass
 
@@ -24,7 +22,7 @@ import numpy as np
 from ..plot import _common as C
 from ..plot import sweep as S
 from ..plot import vs as V
-from .common import DPI, Progress, ReportError, table
+from .common import DPI, Progress, ReportError, fresh_folder, listing, simulate, table
 from .document import write
 
 PROG = "classical_vs_report.py"
@@ -32,7 +30,6 @@ COMMAND = "/usr/bin/python3 scripts/classical_vs_report.py --sim build/vservo-si
 SAMPLED = 0.5  # s: the image path of rounded pixels sampled this often
 SHIFT = 1e-3  # m: an error "shifts the final pose" when it moves it more than this
 ROTATION_SHIFT = 1e-3  # rad: the same for the final rotation
-ACCEPTED = (0, 3, 4)  # vservo-sim's exit codes with a trace and a sidecar (3 diverged, 4 failed)
 SCHEMES = (("ibvs", "current"), ("pbvs", "current"), ("2.5d", "estimated"))  # scheme, depth
 ROBOTS = {"kinematic": "free-flying camera (kinematic)", "puma": "PUMA 560 (dynamics)"}
 
@@ -89,19 +86,6 @@ QUICK_STUDY = "focal_length"
 
 # ----------------------------------------------------------------------------- running
 
-def simulate(sim, args, what, cwd):
-    """Runs vservo-sim with an argument vector (no shell) in cwd (the checkout: the sidecars
-    name the scenarios by their paths in it); its exit code."""
-    try:
-        p = subprocess.run([sim, *map(str, args)], capture_output=True, text=True, cwd=cwd)
-    except OSError as exc:
-        raise ReportError(f"{sim}: cannot run ({exc.strerror or exc})")
-    if p.returncode not in ACCEPTED:
-        last = (p.stderr.strip().splitlines() or [f"exit code {p.returncode}"])[-1]
-        raise ReportError(f"{what}: vservo-sim failed (exit {p.returncode}): {last}")
-    return p.returncode
-
-
 def run_cases(source, sim, runs, cases, progress):
     out = {}
     for c in cases:
@@ -111,15 +95,6 @@ def run_cases(source, sim, runs, cases, progress):
         simulate(sim, ["run", yaml, "--out", csv, "-q"], yaml, source)
         out[c.name] = Measured(c, csv)
     return out
-
-
-def fresh_folder(path):
-    """A sweep's output folder, emptied when it holds an earlier sweep (vservo-sim will not
-    write over one); anything else there is an error."""
-    if os.path.exists(path):
-        if not os.path.isfile(os.path.join(path, "manifest.json")):
-            raise ReportError(f"{path}: exists and is not a sweep folder: choose another --runs")
-        shutil.rmtree(path)
 
 
 def run_study(source, sim, runs, st, quick, jobs, progress):
@@ -265,13 +240,6 @@ class Measured:
 
 def mm(x):
     return f"{1000.0 * x:.2f}"
-
-
-def listing(items):
-    items = list(items)
-    if len(items) < 2:
-        return "".join(items)
-    return ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def g3(x):

@@ -57,6 +57,47 @@ class ReportError(Exception):
     pass
 
 
+
+
+# The simulator's exit codes that leave a run's outputs behind (3 diverged, 4 failed).
+ACCEPTED_EXITS = (0, 3, 4)
+
+
+def simulate(sim, args, what, cwd, accepted=ACCEPTED_EXITS):
+    """Runs vservo-sim with an argument vector (no shell) in cwd (the checkout: the sidecars
+    name the scenarios by their paths in it); its exit code. Another exit: ReportError."""
+    import subprocess
+
+    try:
+        p = subprocess.run([sim, *map(str, args)], capture_output=True, text=True, cwd=cwd)
+    except OSError as exc:
+        raise ReportError(f"{sim}: cannot run ({exc.strerror or exc})")
+    if p.returncode not in accepted:
+        last = (p.stderr.strip().splitlines() or [f"exit code {p.returncode}"])[-1]
+        raise ReportError(f"{what}: vservo-sim failed (exit {p.returncode}): {last}")
+    return p.returncode
+
+
+def fresh_folder(path):
+    """A sweep's output folder, emptied when it holds an earlier sweep (vservo-sim will not
+    write over one); anything else there is an error."""
+    import shutil
+
+    if os.path.exists(path):
+        if not os.path.isfile(os.path.join(path, "manifest.json")):
+            raise ReportError(f"{path}: exists and is not a sweep folder: choose another runs "
+                              "folder")
+        shutil.rmtree(path)
+
+
+def listing(items):
+    """a, b and c"""
+    items = list(items)
+    if len(items) < 2:
+        return "".join(items)
+    return ", ".join(items[:-1]) + " and " + items[-1]
+
+
 # ----------------------------------------------------------------------------- runs
 
 class Loaded:

@@ -19,7 +19,6 @@ only), for a test. Importing the module reads, writes and runs nothing
 import math
 import os
 import shutil
-import subprocess
 import sys
 from dataclasses import dataclass
 
@@ -29,12 +28,11 @@ from ..analysis import hager as H
 from ..plot import _common as C
 from ..plot import hager as HP
 from ..plot import sweep as S
-from .common import DPI, Progress, ReportError, table
+from .common import DPI, Progress, ReportError, fresh_folder, listing, pct, simulate, table
 from .document import write
 
 PROG = "hager_report.py"
 COMMAND = "scripts/reproduce_hager.sh"
-ACCEPTED = (0, 3, 4)  # vservo-sim's exit codes that leave their outputs (3 diverged, 4 failed)
 THRESHOLD = 1e-6  # overshoot above this: underdamped (below, ~1e-10: rounding of the solver)
 ROUNDING = 1e-9  # an overshoot this small, away from the onset, is the integrator's rounding
 TOLERANCE = 0.05  # a prediction is "reproduced" within 5 % (or one step of the swept grid)
@@ -132,29 +130,6 @@ TOOL_COLS = ["t", "tool_x", "tool_y", "tool_z", "tool_tux", "tool_tuy", "tool_tu
 
 
 # ----------------------------------------------------------------------------- running
-
-def simulate(sim, args, what, cwd):
-    """vservo-sim with an argument vector (no shell) in cwd (the checkout: the sidecars name
-    the scenarios by their paths in it); its exit code."""
-    try:
-        p = subprocess.run([sim, *map(str, args)], capture_output=True, text=True, cwd=cwd)
-    except OSError as exc:
-        raise ReportError(f"{sim}: cannot run ({exc.strerror or exc})")
-    if p.returncode not in ACCEPTED:
-        last = (p.stderr.strip().splitlines() or [f"exit code {p.returncode}"])[-1]
-        raise ReportError(f"{what}: vservo-sim failed (exit {p.returncode}): {last}")
-    return p.returncode
-
-
-def fresh_folder(path):
-    """A sweep's folder, emptied when it holds an earlier sweep (vservo-sim will not write
-    over one); anything else there is an error."""
-    if os.path.exists(path):
-        if not os.path.isfile(os.path.join(path, "manifest.json")):
-            raise ReportError(f"{path}: exists and is not a sweep folder: choose another runs "
-                              "folder")
-        shutil.rmtree(path)
-
 
 class Data:
     """A sweep's folder: its summary (one row per run), the manifest's resolved scenario, and
@@ -300,19 +275,8 @@ def count(n, word):
     return f"{n} {word}" + ("" if n == 1 else "s")
 
 
-def pct(x):
-    return f"{100.0 * x:.0f} %"
-
-
 def g4(x):
     return f"{x:.4g}"
-
-
-def listing(items):
-    items = list(items)
-    if len(items) < 2:
-        return "".join(items)
-    return ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def paper(key):

@@ -193,7 +193,9 @@ TEST_CASE("the delayed loop turns underdamped at the gain where its characterist
 }
 
 TEST_CASE("the speed limit bounds the tool's speed", "[stereo_skill]") {
-  const Trace tr = run_trace(kPointToPoint, {"controller.max_speed=0.02", "controller.gain=4"});
+  // 8 s: long enough for the commanded speed, k |S - P|, to fall below the limit (at 5 mm)
+  const Trace tr = run_trace(kPointToPoint, {"controller.max_speed=0.02", "controller.gain=4", "simulation.duration=8"});
+  REQUIRE(tr.result.metrics.skill.task_error() < 1e-6);
   double fastest = 0.0;
   for (std::size_t i = 1; i < tr.tool.size(); ++i) fastest = std::max(fastest, (tr.tool[i] - tr.tool[i - 1]).norm() / 0.001);
   CHECK(fastest <= 0.02 * (1.0 + 1e-9));

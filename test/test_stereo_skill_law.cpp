@@ -210,7 +210,9 @@ TEST_CASE("a secondary motion in the constraint's free directions leaves the ima
   const auto difference = [&](const char* step) {
     const std::vector<std::string> base{"controller.motion=screw", "controller.centre=S", step};
     std::vector<std::string> with = base;
-    with.push_back("controller.secondary=[0, 0, 0, 0.2, -0.1, 0.3]");
+    // a translation too: the constraint takes every translation of S, so the projector
+    // removes it (unprojected, it would drag S off the target)
+    with.push_back("controller.secondary=[0.02, -0.01, 0.01, 0.2, -0.1, 0.3]");
     const Trace plain = run_trace(kPointToPoint, base), spun = run_trace(kPointToPoint, with);
     REQUIRE(plain.updates.size() == spun.updates.size());
     double worst = 0.0;

@@ -144,8 +144,8 @@ void StereoSkillLaw::update(const CameraImage& left, const CameraImage& right, R
   sview.rig = &rig_;
   // the tool's points where the robot's kinematics put them (the position-based comparator)
   std::vector<skills::Vec3> tool_world;
-  const Pose T_wf = nominal_->frame_pose(d, q, p_.frame);
   if (p_.feedback == SkillFeedback::position) {
+    const Pose T_wf = nominal_->frame_pose(d, q, p_.frame);
     tool_world.assign(view.X.size(), skills::Vec3::Zero());
     for (std::size_t i = 0; i < tool_world.size(); ++i) tool_world[i] = T_wf * tool_local_[i];
   }
@@ -200,8 +200,7 @@ void StereoSkillLaw::update(const CameraImage& left, const CameraImage& right, R
   sv.stop = (sv.converged && p_.stop_at_convergence) || (p_.max_iterations > 0 && sv.iteration >= p_.max_iterations);
 }
 
-Vec6 StereoSkillLaw::frame_twist(RobotData& d, const JointVec& q, const skills::Vec3& O, const Vec6& u) const {
-  const Pose T_wf = nominal_->frame_pose(d, q, p_.frame);
+Vec6 StereoSkillLaw::frame_twist(const Pose& T_wf, const skills::Vec3& O, const Vec6& u) const {
   Vec6 xi = u;
   xi.head<3>() += u.tail<3>().cross(T_wf.translation() - O);
   return xi;
@@ -226,7 +225,7 @@ void StereoSkillLaw::control(const Observation& o, double dt, ControlMemory& mem
   const Pose T_wf = nominal_->frame_pose(*mem.law_data, q, p_.frame);
   const skills::Vec3 O = p_.centre >= 0 ? skills::Vec3(T_wf * tool_local_[static_cast<std::size_t>(p_.centre)])
                                         : skills::Vec3::Zero();
-  Vec6 xi = frame_twist(*mem.law_data, q, O, u);
+  Vec6 xi = frame_twist(T_wf, O, u);
   if (p_.max_speed > 0.0) {
     const double speed = xi.head<3>().norm();
     if (speed > p_.max_speed) xi *= p_.max_speed / speed;

@@ -112,8 +112,8 @@ class StereoSkillLaw final : public ControlLaw {
   void make_view(const CameraImage& left, const CameraImage& right, View& v) const;
   // The rotation centre O (world): the centre point's triangulation, or the origin.
   skills::Vec3 centre(const View& v) const;
-  // (screw about O, the robot at q) => the frame's twist at its origin, world axes
-  Eigen::Matrix<double, 6, 1> frame_twist(RobotData& d, const JointVec& q, const skills::Vec3& O,
+  // (screw about O, the frame's world pose) => the frame's twist at its origin, world axes
+  Eigen::Matrix<double, 6, 1> frame_twist(const Pose& T_wf, const skills::Vec3& O,
                                           const Eigen::Matrix<double, 6, 1>& u) const;
 
  private:

@@ -40,7 +40,11 @@ add_library(vservo_sim
   sim/control/inner_loop.cpp sim/control/joint_velocity.cpp sim/control/cartesian_velocity.cpp
   sim/control/visual_servo.cpp sim/vs/pose.cpp sim/control/twist.cpp
   sim/skills/stereo.cpp sim/skills/skill.cpp sim/skills/point_to_point.cpp
-  sim/skills/point_to_line.cpp sim/skills/line_to_point.cpp sim/control/stereo_skill.cpp)
+  sim/skills/point_to_line.cpp sim/skills/line_to_point.cpp sim/control/stereo_skill.cpp
+  sim/robot/kinematic_arm.cpp sim/estimators/rays.cpp sim/vision/tracker.cpp
+  sim/grasp/objects.cpp sim/grasp/world.cpp sim/control/phases.cpp
+  sim/control/phases/center.cpp sim/control/phases/lateral.cpp sim/control/phases/approach.cpp
+  sim/control/phases/move.cpp sim/control/phases/gripper.cpp)
 add_library(vservo::sim ALIAS vservo_sim)
 # Installed, the headers keep their paths under include/vservo/ (cmake/VservoInstall.cmake).
 target_include_directories(vservo_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
@@ -70,7 +74,7 @@ add_custom_target(vservo_git_commit COMMAND ${VSERVO_GIT_COMMIT_CMD}
 add_library(vservo_io io/config_tree.cpp io/scenario.cpp io/csv_writer.cpp io/atomic_file.cpp
             io/trace_writer.cpp io/sidecar.cpp io/sweep.cpp io/video.cpp
             io/process.cpp io/metric_table.cpp io/robot_description.cpp
-            io/decode/control.cpp io/decode/cameras.cpp io/decode/servo.cpp io/decode/skills.cpp ${VSERVO_GENERATED}/io/git_commit.cpp)
+            io/decode/control.cpp io/decode/cameras.cpp io/decode/servo.cpp io/decode/skills.cpp io/decode/grasp.cpp ${VSERVO_GENERATED}/io/git_commit.cpp)
 add_library(vservo::io ALIAS vservo_io)
 add_dependencies(vservo_io vservo_git_commit)
 target_include_directories(vservo_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

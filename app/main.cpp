@@ -126,7 +126,18 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
     std::printf("  %-26s %12.6g (fraction of the initial task error)\n", "overshoot", k.overshoot);
     std::printf("  %-26s %12.6g m\n", "tool path", k.tool_path);
   }
-  if ((servo || skill) && m.arm->kinematic()) {  // no actuators: no joint table
+  const bool grasp = m.grasp.enabled && r.metrics.grasp.enabled;
+  if (grasp) {
+    const vservo::GraspMetrics& g = r.metrics.grasp;
+    std::printf("  grasp: %s\n", vservo::grasp_outcome(r).c_str());
+    std::printf("  %-26s %12.6g px (tracked against true centre, last tracked frame)\n", "2-D error", g.error_2d);
+    std::printf("  %-26s %12.6g cm (TCP at the approach's end against the target)\n", "3-D error", 100.0 * g.error_3d);
+    std::printf("  %-26s %12.6g cm (initial %.6g cm; change of the estimate %.6g cm)\n", "estimate error",
+                100.0 * g.est_error_final, 100.0 * g.est_error_initial, 100.0 * g.delta_est);
+    std::printf("  %-26s %12.6g cm (start to where the hand closed)\n", "distance", 100.0 * g.distance);
+    std::printf("  %-26s %12.6g N, penetration %.6g mm\n", "contact force, peak", g.force_max, 1000.0 * g.penetration_max);
+  }
+  if ((servo || skill || grasp) && m.arm->kinematic()) {  // no actuators: no joint table
     if (!csv.empty()) std::printf("  wrote %s (%ld rows) and its .json sidecar\n", csv.c_str(), rows);
     return;
   }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "sim/control/phases.hpp"
 #include "sim/control/stereo_skill.hpp"
 #include "sim/control/visual_servo.hpp"
 
@@ -39,7 +40,7 @@ struct ColumnSpec {
 
 constexpr const char *kState = "state", *kReference = "reference", *kTorques = "torques",
                       *kErrors = "errors", *kImage = "image", *kSensors = "sensors",
-                      *kRobot = "robot", *kCartesian = "cartesian", *kServo = "servo", *kSkill = "skill";
+                      *kRobot = "robot", *kCartesian = "cartesian", *kServo = "servo", *kSkill = "skill", *kGrasp = "grasp";
 
 const ColumnSpec kColumns[] = {
     VS_COLUMN(kState, "t", "s", "time", s.t),
@@ -243,6 +244,53 @@ void add_skill_columns(const StereoSkillLaw& law, std::vector<Column>& cols) {
         }, k);
 }
 
+// A phased grasp's columns: the law's phase and estimate, the tracker, the true world.
+void add_grasp_columns(std::vector<Column>& cols) {
+  const auto add = [&](const char* name, const char* unit, const char* what, double (*get)(const State&, int), int key = 0) {
+    cols.push_back({name, unit, what, get, key, kGrasp, {}});
+  };
+  add("phase", "1", "the running phase's index in controller.phases (= their count: all done)",
+      [](const State& s, int) { return static_cast<double>(s.phases.phase); });
+  add("phase_error", "px or m", "the running phase's error: center px, lateral and approach m, move travelled m",
+      [](const State& s, int) { return s.phases.e; });
+  add("tracks", "1", "the tracker's live tracks", [](const State& s, int) { return static_cast<double>(s.tracked.alive); });
+  add("centre_u", "px", "the selection's centre as tracked (nan: no live track)", [](const State& s, int) { return s.tracked.centre.x(); });
+  add("centre_v", "px", "the same, v", [](const State& s, int) { return s.tracked.centre.y(); });
+  add("true_centre_u", "px", "the selected features' centre projected without noise or drift",
+      [](const State& s, int) { return s.world.true_centre.x(); });
+  add("true_centre_v", "px", "the same, v", [](const State& s, int) { return s.world.true_centre.y(); });
+  static constexpr const char* kEst[] = {"estimate_x", "estimate_y", "estimate_z"};
+  for (int k = 0; k < 3; ++k)
+    add(kEst[k], "m", "the law's estimate of the object's tracked point, world (nan: none yet)",
+        [](const State& s, int i) { return s.phases.has_estimate ? s.phases.estimate[i] : kNaN; }, k);
+  static constexpr const char* kTarget[] = {"target_x", "target_y", "target_z"};
+  for (int k = 0; k < 3; ++k)
+    add(kTarget[k], "m", "the intermediate position the approach steers the TCP to, world (nan: none yet)",
+        [](const State& s, int i) { return s.phases.target[i]; }, k);
+  static constexpr const char* kTcp[] = {"tcp_x", "tcp_y", "tcp_z"};
+  for (int k = 0; k < 3; ++k)
+    add(kTcp[k], "m", "the hand's true TCP, world", [](const State& s, int i) { return s.world.tcp.translation()[i]; }, k);
+  static constexpr const char* kCam[] = {"camera_x", "camera_y", "camera_z"};
+  for (int k = 0; k < 3; ++k)
+    add(kCam[k], "m", "the tracker camera's true centre, world", [](const State& s, int i) { return s.world.camera[i]; }, k);
+  static constexpr const char* kMotion[] = {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"};
+  for (int k = 0; k < 6; ++k)
+    add(kMotion[k], k < 3 ? "m/s" : "rad/s", k < 3 ? "commanded TCP velocity, world" : "commanded angular velocity, world",
+        [](const State& s, int i) { return s.phases.motion[i]; }, k);
+  add("excursion", "rad", "the last inverse-kinematics update's largest joint step",
+      [](const State& s, int) { return s.phases.excursion; });
+  add("force", "N", "the force sensor's reading: the vertical push on the hand, noise included",
+      [](const State& s, int) { return s.force; });
+  add("force_true", "N", "the true vertical contact force on the hand", [](const State& s, int) { return s.world.contact.force; });
+  add("penetration", "m", "the deepest contact point's penetration", [](const State& s, int) { return s.world.contact.penetration; });
+  add("gripper", "1", "the hand's command: 1 closed, 0 open", [](const State& s, int) { return s.phases.gripper_closed ? 1.0 : 0.0; });
+  add("held", "1", "1 while the fingers hold the target", [](const State& s, int) { return s.world.held >= 0 ? 1.0 : 0.0; });
+  static constexpr const char* kObj[] = {"object_x", "object_y", "object_z"};
+  for (int k = 0; k < 3; ++k)
+    add(kObj[k], "m", "the target object's true centre, world",
+        [](const State& s, int i) { return s.world.target < 0 ? kNaN : s.world.objects[static_cast<std::size_t>(s.world.target)].translation()[i]; }, k);
+}
+
 }  // namespace
 
 std::vector<Column> csv_columns(const Model& m) {
@@ -258,9 +306,10 @@ std::vector<Column> csv_columns(const Model& m) {
                       c.fixed_unit ? c.fixed_unit : joint_unit(m.joint_kind(i), c.quantity),
                       c.what, c.get, i, c.group, c.name});
   }
-  if (m.vision) add_image_columns(*m.vision, m.servo.camera < 0 && !m.skill.enabled, cols);
+  if (m.vision) add_image_columns(*m.vision, m.servo.camera < 0 && !m.skill.enabled && !m.tracker, cols);
   if (const auto* law = dynamic_cast<const VisualServoLaw*>(m.law.get())) add_servo_columns(*law, cols);
   if (const auto* law = dynamic_cast<const StereoSkillLaw*>(m.law.get())) add_skill_columns(*law, cols);
+  if (m.grasp.enabled && dynamic_cast<const PhasedLaw*>(m.law.get())) add_grasp_columns(cols);
   return cols;
 }
 
@@ -293,7 +342,7 @@ bool glob_match(std::string_view pat, std::string_view s) {
 
 const std::vector<std::string>& column_groups() {
   static const std::vector<std::string> groups = {"all",    kState,   kReference, kTorques, kErrors,
-                                                  kImage,   kSensors, kRobot,     kCartesian, kServo, kSkill};
+                                                  kImage,   kSensors, kRobot,     kCartesian, kServo, kSkill, kGrasp};
   return groups;
 }
 

@@ -108,6 +108,45 @@ const std::vector<SkillColumn>& skill_columns() {
   return table;
 }
 
+std::string grasp_outcome(const RunResult& r) {
+  const GraspMetrics& g = r.metrics.grasp;
+  char text[400];
+  if (g.success)
+    std::snprintf(text, sizeof text, "grasped and lifted the %s (t = %g s; 3-D error %.3g cm, 2-D error %.3g px)",
+                  g.object.c_str(), g.t_end, 100.0 * g.error_3d, g.error_2d);
+  else
+    std::snprintf(text, sizeof text, "failed (%s): %s", failure_name(g.failure), g.reason.c_str());
+  return text;
+}
+
+const std::vector<GraspColumn>& grasp_columns() {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  static const std::vector<GraspColumn> table = {
+      {"object", "", nullptr, [](const GraspMetrics& g) { return g.object; }},
+      {"success", "1", [](const GraspMetrics& g) { return g.success ? 1.0 : 0.0; }},
+      {"failure", "", nullptr, [](const GraspMetrics& g) { return std::string(failure_name(g.failure)); }},
+      {"error_2d", "px", [](const GraspMetrics& g) { return g.error_2d; }},
+      {"error_3d", "m", [](const GraspMetrics& g) { return g.error_3d; }},
+      {"delta_est", "m", [](const GraspMetrics& g) { return g.delta_est; }},
+      {"distance", "m", [](const GraspMetrics& g) { return g.distance; }},
+      {"est_error_initial", "m", [](const GraspMetrics& g) { return g.est_error_initial; }},
+      {"est_error_final", "m", [](const GraspMetrics& g) { return g.est_error_final; }},
+      {"tcp_path", "m", [](const GraspMetrics& g) { return g.enabled ? g.path : kNone; }},
+      {"t_end", "s", [](const GraspMetrics& g) { return g.t_end; }},
+      {"force_max", "N", [](const GraspMetrics& g) { return g.force_max; }},
+      {"penetration_max", "m", [](const GraspMetrics& g) { return g.penetration_max; }},
+      {"t_force_cross", "s", [](const GraspMetrics& g) { return g.t_force_cross; }},
+      {"t_descent_end", "s", [](const GraspMetrics& g) { return g.t_descent_end; }},
+      {"penetration_at_stop", "m", [](const GraspMetrics& g) { return g.penetration_at_stop; }},
+      {"max_excursion", "rad", [](const GraspMetrics& g) { return g.max_excursion; }},
+      {"lifted", "m", [](const GraspMetrics& g) { return g.lifted; }},
+      {"capture_offset_closing", "m", [](const GraspMetrics& g) { return g.closed ? g.capture.offset_closing : kNone; }},
+      {"capture_offset_across", "m", [](const GraspMetrics& g) { return g.closed ? g.capture.offset_across : kNone; }},
+      {"reason", "", nullptr, [](const GraspMetrics& g) { return g.reason; }},
+  };
+  return table;
+}
+
 std::string metric_unit(const MetricColumn& c, const Model& m) {
   std::string u;
   if (c.quantity == Quantity::time) {

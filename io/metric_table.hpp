@@ -44,6 +44,17 @@ struct SkillColumn {
 };
 const std::vector<SkillColumn>& skill_columns();
 
+// A phased grasp's outcome in words, and its metrics (metrics.grasp's keys, the sweep
+// summary's columns): numbers, or texts where `text` is given.
+std::string grasp_outcome(const RunResult& r);
+struct GraspColumn {
+  const char* name;
+  const char* unit;
+  double (*number)(const GraspMetrics&);       // NaN: none
+  std::string (*text)(const GraspMetrics&) = nullptr;  // a text column when given
+};
+const std::vector<GraspColumn>& grasp_columns();
+
 // The units of a metric's entries for the model's joints: "rad, rad, m", "s (nan: never)".
 std::string metric_unit(const MetricColumn& c, const Model& m);
 

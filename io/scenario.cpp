@@ -7,6 +7,7 @@
 #include "io/robot_description.hpp"
 #include "sim/estimators/puma_lines_vision.hpp"
 #include "sim/robot/free_body.hpp"
+#include "sim/robot/kinematic_arm.hpp"
 #include "sim/robot/kdl_chain.hpp"
 #include "sim/simulation.hpp"
 #include "vision/render.hpp"
@@ -177,6 +178,12 @@ bool read_robot(Reader r, Model& m) {
     off.finish();
   }
   m.arm = arm;
+  // Velocity-resolved: the joints follow the commanded velocities exactly (a stiff
+  // position-controlled arm), its dynamics unused.
+  if (r.boolean("kinematic", false)) {
+    if (type == Type::scara) cfg::fail(*r.node("kinematic"), r.sub("kinematic"), "the thesis SCARA runs through its dynamics");
+    m.arm = std::make_shared<KinematicArm>(arm);
+  }
   r.finish();
   return type == Type::scara;
 }
@@ -542,6 +549,62 @@ void read_output_columns(Reader& out, Scenario& sc) {
 
 }  // namespace
 
+// initial.camera_pose: the joints that put the first camera on the robot at `position`,
+// looking at `look_at` with its x axis horizontal (no roll), by the robot's inverse kinematics
+// from `seed`.
+JointVec initial_from_camera_pose(Reader r, const Model& m) {
+  const Node& at = r.anchor();
+  if (!m.vision || !m.arm) cfg::fail(at, r.path(), "needs a robot and a camera list");
+  const int n = m.dof();
+  const Vec3 position = r.vector<3>("position", Vec3::Zero());
+  const Vec3 look_at = r.vector<3>("look_at", Vec3::UnitX());
+  const JointVec seed = r.joint_vector("seed", JointVec::Zero(n), n);
+  std::string name = r.text("camera", "");
+  r.finish();
+  const CameraSpec* cam = nullptr;
+  for (const CameraSpec& c : m.vision->cameras())
+    if (c.mount_nominal.frame >= 0 && (name.empty() || c.name == name)) {
+      cam = &c;
+      break;
+    }
+  if (!cam) cfg::fail(at, r.sub("camera"), name.empty() ? "no camera on the robot" : "no camera " + cfg::quote(name) + " on the robot");
+  const Vec3 z = look_at - position;
+  Vec3 x = z.cross(Vec3::UnitZ());  // horizontal, the image's u to the right of a downward look
+  if (!(z.norm() > 1e-9) || !(x.norm() > 1e-9 * z.norm()))
+    cfg::fail(at, r.sub("look_at"), "expected a point away from the camera and not straight above or below it");
+  Pose world_T_camera = Pose::Identity();
+  world_T_camera.linear().col(2) = z.normalized();
+  world_T_camera.linear().col(0) = x.normalized();
+  world_T_camera.linear().col(1) = z.normalized().cross(x.normalized());
+  world_T_camera.translation() = position;
+  const Pose target = world_T_camera * cam->mount_nominal.frame_T_camera.inverse();
+  auto data = m.arm->make_data();
+  JointVec q;
+  RobotModel::IkResidual res;
+  bool ok = false;
+  try {
+    ok = m.arm->inverse_kinematics(*data, cam->mount_nominal.frame, target, seed, q, res);
+  } catch (const std::exception& e) {
+    cfg::fail(at, r.path(), e.what());
+  }
+  if (!ok) {
+    std::ostringstream os;
+    os << "unreachable: the inverse kinematics from the seed ends " << res.position << " m and " << res.rotation
+       << " rad from the camera's pose";
+    cfg::fail(at, r.path(), os.str());
+  }
+  for (int i = 0; i < n; ++i) {
+    const JointLimits l = m.arm->joint_limits(i);
+    if (q[i] < l.lower || q[i] > l.upper) {
+      std::ostringstream os;
+      os << "unreachable within the joint ranges: " << m.arm->joint_name(i) << " = " << q[i] << " outside ["
+         << l.lower << ", " << l.upper << "]";
+      cfg::fail(at, r.path(), os.str());
+    }
+  }
+  return q;
+}
+
 Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   Scenario sc;
   sc.source = source;
@@ -573,7 +636,10 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
       cfg::fail(*cams, "cameras", "the thesis cameras measure the SCARA's marks: they need robot.type: scara (or give a list of cameras)");
     sc.model.cameras.enabled = false;
   }
-  if (listed) read_camera_list(top, sc.model);
+  std::vector<SceneFeature> object_features = scara ? std::vector<SceneFeature>{} : decode::read_grasp_objects(top, sc.model);
+  if (listed) read_camera_list(top, sc.model, std::move(object_features));
+  else if (top.has("objects"))
+    cfg::fail(*top.node("objects"), "objects", "no camera sees them: give cameras as a list");
   else if (top.has("scene"))
     cfg::fail(*top.node("scene"), "scene", "no camera sees it: give cameras as a list");
   if (render.rendered) {
@@ -582,6 +648,9 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
       cfg::fail(*render.node, "cameras.render", bad);
     sc.model.pixels = vision::make_pixel_measurement(sc.model.cameras, render.cfg, sc.model.robot);
   }
+  if (!scara && listed) decode::read_grasp_rest(top, sc.model);
+  else if (scara && top.has("objects"))
+    cfg::fail(*top.node("objects"), "objects", "a grasping scene needs a general robot (robot.type urdf or dh)");
   if (!scara && top.has("vision")) read_vision(top.section("vision"), sc.model);
   else if (top.has("vision"))
     cfg::fail(*top.node("vision"), "vision", "the SCARA is measured by its thesis cameras (cameras)");
@@ -597,6 +666,10 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
     initial.q0 = ini.joint_vector("q", JointVec::Zero(n), n);
     initial.qd0 = ini.joint_vector("qd", JointVec::Zero(n), n);
     if (ini.has("camera_to_target")) camera_to_target = decode::read_pose(ini.section("camera_to_target"));
+    if (ini.has("camera_pose")) {
+      if (ini.has("q")) cfg::fail(*ini.node("camera_pose"), "initial.camera_pose", "give initial.q or initial.camera_pose, not both");
+      initial.q0 = initial_from_camera_pose(ini.section("camera_pose"), sc.model);
+    }
     ini.finish();
   }
   sc.model.sim.q0 = initial.q0;
@@ -604,6 +677,8 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   if (sc.model.skill.enabled && top.has("trajectory"))
     cfg::fail(*top.node("trajectory"), "trajectory",
               "a stereo_skill law's goal is its skills' constraints, not a trajectory");
+  if (sc.model.tracker && top.has("trajectory"))
+    cfg::fail(*top.node("trajectory"), "trajectory", "a phases law's goal is its phases, not a trajectory");
   if (sc.model.servo.camera >= 0 && top.has("trajectory"))
     cfg::fail(*top.node("trajectory"), "trajectory",
               "a visual_servo law's goal is controller.goal (the desired camera-to-target pose), not a trajectory");

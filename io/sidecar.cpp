@@ -46,7 +46,26 @@ nlohmann::json skill_json(const RunResult& r, const SkillTask& task) {
   return j;
 }
 
-nlohmann::json metrics_json(const RunResult& r, const SkillTask* skill) {
+nlohmann::json grasp_json(const RunResult& r, const GraspTask& task) {
+  const GraspMetrics& g = r.metrics.grasp;
+  nlohmann::json j = nlohmann::json::object();
+  for (const GraspColumn& c : grasp_columns()) {
+    if (c.text) {
+      j[c.name] = c.text(g);
+      continue;
+    }
+    const double v = c.number(g);
+    j[c.name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  }
+  j["success"] = g.success;
+  j["phases"] = task.phase_names;
+  j["phase_reached"] = g.phase < 0 ? nlohmann::json(nullptr)
+                       : g.phase >= static_cast<int>(task.phase_names.size()) ? nlohmann::json("done")
+                                                                              : nlohmann::json(task.phase_names[static_cast<std::size_t>(g.phase)]);
+  return j;
+}
+
+nlohmann::json metrics_json(const RunResult& r, const SkillTask* skill, const GraspTask* grasp) {
   const Metrics& m = r.metrics;
   nlohmann::json j = {
       {"steps", r.steps},
@@ -60,6 +79,7 @@ nlohmann::json metrics_json(const RunResult& r, const SkillTask* skill) {
   for (const MetricColumn& c : metric_columns()) j[c.name] = arr(c.get(r));
   if (m.servo.enabled) j["servo"] = servo_json(m.servo);
   if (skill && skill->enabled) j["skill"] = skill_json(r, *skill);
+  if (grasp && grasp->enabled && r.metrics.grasp.enabled) j["grasp"] = grasp_json(r, *grasp);
   return j;
 }
 
@@ -77,7 +97,7 @@ nlohmann::json sidecar_json(const Scenario& sc, const RunResult& r, const std::s
       {"seed", sc.model.seed},
       {"csv", csv_path},
       {"rows", rows},
-      {"metrics", metrics_json(r, &sc.model.skill)},
+      {"metrics", metrics_json(r, &sc.model.skill, &sc.model.grasp)},
       {"columns", cols},
       {"parameters", sc.resolved},
   };

@@ -14,7 +14,7 @@ namespace vservo {
 
 // The metrics of a run, with units in the key names' documentation (docs/scenario-schema.md).
 // skill: a stereo-skill run's task (metrics.skill, docs/stereo-skills.md#metrics), or null.
-nlohmann::json metrics_json(const RunResult& r, const SkillTask* skill = nullptr);
+nlohmann::json metrics_json(const RunResult& r, const SkillTask* skill = nullptr, const GraspTask* grasp = nullptr);
 nlohmann::json skill_json(const RunResult& r, const SkillTask& task);
 // A visual-servo run's outcome: metrics.servo (docs/visual-servoing.md#metrics).
 nlohmann::json servo_json(const ServoMetrics& s);

@@ -1,5 +1,7 @@
 #include "io/sweep.hpp"
 
+#include "sim/control/law.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -172,7 +174,7 @@ std::string csv_line(const std::vector<std::string>& fields) {
   return s;
 }
 
-std::string summary_row(const SweepRun& run, const RunResult& r, bool servo, bool skill) {
+std::string summary_row(const SweepRun& run, const RunResult& r, bool servo, bool skill, bool grasp) {
   std::vector<std::string> f;
   f.push_back(std::to_string(run.index));
   for (const auto& v : run.values) f.push_back(v);
@@ -192,6 +194,15 @@ std::string summary_row(const SweepRun& run, const RunResult& r, bool servo, boo
   if (skill)
     for (const SkillColumn& c : skill_columns()) {
       const double v = c.get(r.metrics.skill);
+      f.push_back(std::isfinite(v) ? number_text(v) : "nan");
+    }
+  if (grasp)
+    for (const GraspColumn& c : grasp_columns()) {
+      if (c.text) {
+        f.push_back(c.text(r.metrics.grasp));
+        continue;
+      }
+      const double v = c.number(r.metrics.grasp);
       f.push_back(std::isfinite(v) ? number_text(v) : "nan");
     }
   return csv_line(f);
@@ -465,6 +476,7 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
   dof_ = base.model.dof();
   servo_ = base.model.servo.camera >= 0;
   skill_ = base.model.skill.enabled;
+  grasp_ = base.model.grasp.enabled && base.model.tracker && base.model.law && base.model.law->type() == "phases";
   base_parameters_ = base.resolved;
   for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
     const SweepAxis& a = spec_.axes[i];
@@ -548,6 +560,8 @@ std::vector<std::string> Sweep::header() const {
     for (const ServoColumn& c : servo_columns()) h.push_back(c.name);
   if (skill_)
     for (const SkillColumn& c : skill_columns()) h.push_back(c.name);
+  if (grasp_)
+    for (const GraspColumn& c : grasp_columns()) h.push_back(c.name);
   return h;
 }
 
@@ -631,7 +645,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
           r = vservo::run(sc.model, sc.output.log_every, nullptr);
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-        const std::string line = summary_row(run, r, sweep.servo(), sweep.skill());
+        const std::string line = summary_row(run, r, sweep.servo(), sweep.skill(), sweep.grasp());
         std::string tline = std::to_string(run.index) + ",";
         append_number(tline, wall);
         tline += '\n';

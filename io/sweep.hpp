@@ -81,6 +81,7 @@ class Sweep {
   std::vector<std::string> header() const;
   bool servo() const { return servo_; }
   bool skill() const { return skill_; }
+  bool grasp() const { return grasp_; }
   // The axes' groups (a plain axis alone, zipped axes together): the first axis of each.
   const std::vector<std::size_t>& groups() const { return groups_; }
 
@@ -91,6 +92,7 @@ class Sweep {
   int dof_ = 0;  // the base scenario's joints: the summary's metric columns per joint
   bool servo_ = false;  // a visual-servo law: the summary has the servo metrics' columns too
   bool skill_ = false;  // a stereo-skill law: the summary has the skill metrics' columns too
+  bool grasp_ = false;  // a phased grasp: the summary has the grasp metrics' columns too
   nlohmann::json base_parameters_;
   std::vector<SweepRun> runs_;
   std::vector<std::size_t> groups_;

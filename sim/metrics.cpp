@@ -97,7 +97,83 @@ void accumulate_skill(SkillMetrics& k, const State& s) {
   }
 }
 
+// (the law's memory, the true world) => grasp
+void accumulate_grasp(GraspMetrics& g, const Model& model, const State& s) {
+  const GraspTask& task = model.grasp;
+  const PhaseMemory& pm = s.phases;
+  const GraspWorld& w = s.world;
+  const Vec3 tcp = w.tcp.translation();
+  if (!g.started) g.tcp_start = tcp, g.started = true;
+  else g.path += (tcp - g.last_tcp).norm();
+  g.last_tcp = tcp;
+  const Vec3 point = w.objects[static_cast<std::size_t>(task.target)] * task.reference;  // the tracked point, true
+  const int before = g.phase;
+  g.phase = pm.phase;
+  const bool tracking = pm.phase >= 0 && pm.phase <= task.approach_phase && !pm.frozen;
+  if (tracking && s.tracked.alive > 0 && !std::isnan(w.true_centre.x()))
+    g.error_2d = (s.tracked.centre - w.true_centre).norm();
+  if (pm.has_estimate) {
+    const double err = (pm.estimate - point).norm();
+    if (std::isnan(g.est_error_initial)) g.est_error_initial = (pm.initial_estimate - point).norm();
+    if (tracking || std::isnan(g.est_error_final)) g.est_error_final = err;
+    g.delta_est = (pm.estimate - pm.initial_estimate).norm();
+  }
+  if (task.approach_phase >= 0 && before == task.approach_phase && pm.phase > task.approach_phase) {
+    g.error_3d = (tcp - (point + task.approach_offset)).norm();
+  }
+  if (w.closed && !g.closed) g.distance = (tcp - g.tcp_start).norm();
+  g.force_max = std::max(g.force_max, w.contact.force);
+  g.penetration_max = std::max(g.penetration_max, w.contact.penetration);
+  if (task.descent_phase >= 0) {
+    if (pm.phase == task.descent_phase && std::isnan(g.t_force_cross) && w.contact.force > task.force_threshold)
+      g.t_force_cross = s.t;
+    if (before == task.descent_phase && pm.phase > task.descent_phase)
+      g.t_descent_end = s.t, g.penetration_at_stop = w.contact.penetration;
+  }
+  g.max_excursion = pm.max_excursion;
+  g.closed = w.closed;
+  g.capture = w.capture;
+  if (w.held >= 0) g.lifted = w.objects[static_cast<std::size_t>(w.held)].translation().z() -
+                             task.objects[static_cast<std::size_t>(w.held)].pose(task.table).translation().z();
+  if (!pm.done || g.done) return;
+  g.done = true;
+  g.t_end = s.t;
+  g.success = w.held == task.target && g.lifted >= task.lifted;
+  if (g.success) return;
+  char text[200];
+  if (!w.closed) {
+    g.failure = GraspFailure::timeout, g.reason = "the hand never closed";
+  } else if (w.capture.result == grasp::Capture::too_wide) {
+    g.failure = GraspFailure::orientation;
+    std::snprintf(text, sizeof text, "orientation: the object is %.3g m across the fingers, which open %.3g m",
+                  w.capture.width, model.grasp.hand.opening);
+    g.reason = text;
+  } else if (w.capture.result != grasp::Capture::caught) {
+    g.failure = GraspFailure::wrong_estimate;
+    std::snprintf(text, sizeof text, "wrong estimate: the hand closed %.3g m off the object's centre along the fingers, %.3g m across%s",
+                  w.capture.offset_closing, w.capture.offset_across,
+                  w.capture.result == grasp::Capture::too_high ? ", its fingertips above the object's middle" : "");
+    g.reason = text;
+  } else if (w.slipped) {
+    g.failure = GraspFailure::slipped, g.reason = "slipped: the grip cannot hold the object's weight";
+  } else {
+    g.failure = GraspFailure::wrong_estimate, g.reason = "the object was not lifted";
+  }
+}
+
 }  // namespace
+
+void start_grasp_metrics(GraspMetrics& g, const Model& model) {
+  g.enabled = true;
+  g.object = model.grasp.objects[static_cast<std::size_t>(model.grasp.target)].label;
+}
+
+void note_grasp_failure(GraspMetrics& g, const State& s, const std::string& message) {
+  g.failure = s.phases.failure == GraspFailure::none ? GraspFailure::timeout : s.phases.failure;
+  g.reason = message;
+  g.t_end = s.t;
+  g.success = false;
+}
 
 void start_skill_metrics(SkillMetrics& k, const Model& model) {
   const SkillTask& t = model.skill;
@@ -137,6 +213,7 @@ double ServoMetrics::rotation_error() const {
 void accumulate(Metrics& m, const Model& model, const State& s) {
   if (model.servo.camera >= 0) accumulate_servo(m.servo, model, s);
   if (model.skill.enabled) accumulate_skill(m.skill, s);
+  if (model.grasp.enabled) accumulate_grasp(m.grasp, model, s);
   ++m.samples;
   m.dt = model.sim.dt;
   m.t_last = s.t;

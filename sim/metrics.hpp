@@ -55,6 +55,36 @@ struct SkillMetrics {
   double lateral_error() const;
 };
 
+// A phased grasp's outcome (docs/grasping.md#metrics), Koch 2010's table rows: from the true
+// world (the object's tracked point, the TCP) against what the law estimated and did.
+struct GraspMetrics {
+  bool enabled = false;        // a grasping scene with a phased law
+  std::string object;          // the target's label
+  int phase = -1;              // the last phase reached (= the phase count: all done)
+  bool done = false;           // every phase ended
+  bool success = false;        // held and lifted at the end
+  GraspFailure failure = GraspFailure::none;
+  std::string reason;          // the failure in words ("" when it succeeded)
+  double error_2d = kNaN;      // px: the tracked centre against the true one, last tracked frame
+  double error_3d = kNaN;      // m: the TCP at the approach's end against the true target + offset
+  double est_error_initial = kNaN, est_error_final = kNaN;  // m: |estimate - the tracked point|
+  double delta_est = kNaN;     // m: |final - initial estimate|
+  double distance = kNaN;      // m: the TCP's start to where the hand closed
+  double path = 0.0;           // m: the TCP's path over the run
+  double t_end = kNaN;         // s: when the last phase ended (or the run stopped)
+  double force_max = 0.0;      // N, true
+  double penetration_max = 0.0;  // m
+  double t_force_cross = kNaN; // s: the first step of the descent with the true force above its threshold
+  double t_descent_end = kNaN; // s: the update that ended the descent
+  double penetration_at_stop = kNaN;  // m, then
+  double max_excursion = 0.0;  // rad: the largest joint step of an inverse-kinematics update
+  double lifted = kNaN;        // m: the held object's rise above its rest, at the end
+  grasp::CaptureCheck capture; // what closing found
+  bool closed = false;
+  Vec3 tcp_start = Vec3::Zero(), last_tcp = Vec3::Zero();
+  bool started = false;
+};
+
 struct Metrics {
   long samples = 0;
   double dt = 0.0;                        // s, the step
@@ -74,6 +104,7 @@ struct Metrics {
   bool reached_after = false;             // a sample at t >= transient (else the *_after are none)
   ServoMetrics servo;
   SkillMetrics skill;
+  GraspMetrics grasp;
 
   explicit Metrics(int n = kScaraJoints);
   int dof() const { return static_cast<int>(max_abs_e.size()); }
@@ -87,6 +118,11 @@ struct Metrics {
 // (the model's skill task) => what a stereo-skill run's metrics know before its first step:
 // the calibration error's size, the depth axis, the first point_to_point
 void start_skill_metrics(SkillMetrics& k, const Model& model);
+
+// (the model's grasping scene) => what a grasp's metrics know before its first step: the object
+void start_grasp_metrics(GraspMetrics& g, const Model& model);
+// (the run's failure message, the law's memory) => a phased grasp's failure and reason
+void note_grasp_failure(GraspMetrics& g, const State& s, const std::string& message);
 
 // (e, ref.q, q, tau_cmd, tau, t) => metrics
 void accumulate(Metrics& m, const Model& model, const State& s);

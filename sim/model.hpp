@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "sim/grasp/objects.hpp"
 #include "sim/robot/robot.hpp"
 #include "sim/skills/skill.hpp"
 #include "sim/types.hpp"
@@ -258,11 +259,34 @@ struct SkillTask {
   double calibration_translation[2] = {0.0, 0.0};
 };
 
+// A grasping scene (sim/grasp/objects.hpp, docs/grasping.md): the table, the objects, the hand
+// and its contact, the force sensor; and, for the trace and the grasp metrics, which object the
+// phased law is after and what its phases are.
+struct GraspTask {
+  bool enabled = false;
+  double table = 0.0;               // m, the table's top, world z
+  std::vector<grasp::Object> objects;
+  int target = 0;                   // the object the law grasps
+  grasp::Hand hand;
+  grasp::ContactModel contact;
+  double force_noise = 0.0;         // N, the force sensor's standard deviation
+  double gravity = 9.81;            // m/s^2
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // m, target frame: its tracked features' centroid
+  int camera = -1;                  // the tracker's camera
+  std::vector<std::string> phase_names;
+  int approach_phase = -1;          // the first approach phase (3-D error at its end); -1: none
+  Eigen::Vector3d approach_offset = Eigen::Vector3d::Zero();  // m, world: its target above the estimate
+  int descent_phase = -1;           // the first move guarded by a force; -1: none
+  double force_threshold = 0.0;     // N, that move's
+  double lifted = 0.05;             // m: the object counts as lifted once this much above the table
+};
+
 struct PixelMeasurement;  // sim/camera.hpp
 class JointVision;        // sim/measure/joint_vision.hpp
 class ControlLaw;         // sim/control/law.hpp
 struct InnerLoop;         // sim/control/inner_loop.hpp
 class FeatureVision;      // sim/vision/feature_vision.hpp
+class Tracker;            // sim/vision/tracker.hpp
 
 struct Model {
   std::string name;
@@ -286,6 +310,10 @@ struct Model {
   ServoTask servo;
   // A stereo-skill law's primitives, for the trace and the skill metrics; enabled false: none.
   SkillTask skill;
+  // The feature tracker on a listed camera (sim/vision/tracker.hpp); null: none.
+  std::shared_ptr<const Tracker> tracker;
+  // Objects, hand, contact and force sensor; enabled false: none.
+  GraspTask grasp;
   // The joint loop that tracks a velocity law's qd_ref on an arm with dynamics.
   std::shared_ptr<const InnerLoop> inner;
   Trajectory trajectory = Traj1{};

@@ -18,7 +18,7 @@ inline std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-enum class Stream : std::uint64_t { image_noise = 1, link_length = 2, sensors = 3, cameras = 4, calibration = 5, scene = 6 };
+enum class Stream : std::uint64_t { image_noise = 1, link_length = 2, sensors = 3, cameras = 4, calibration = 5, scene = 6, tracker = 7, force = 8, mount = 9 };
 
 class Rng {
  public:

@@ -11,6 +11,7 @@
 #include "sim/dynamics.hpp"
 #include "sim/errors.hpp"
 #include "sim/fault_tolerance.hpp"
+#include "sim/grasp/world.hpp"
 #include "sim/integrator.hpp"
 #include "sim/measure/joint_vision.hpp"
 #include "sim/measurement.hpp"
@@ -23,6 +24,10 @@ void stage_reference(const Model& m, State& s) {
 }
 
 void stage_sense(const Model& m, State& s) { read_sensors(m, s); }
+
+void stage_world(const Model& m, State& s) {
+  if (m.grasp.enabled) update_world(m, s);
+}
 
 void stage_detect(const Model& m, State& s) {
   detect_and_switch(m, s);
@@ -95,6 +100,28 @@ void measure_skill_task(const Model& m, State& s) {
   s.tool_pose = s.arm->frame_pose(*s.arm_data, s.q, m.skill.frame);
 }
 
+// (the tracker camera's delivered frame, the true robot) => tracked (drift, loss, centre), the
+// selection's true centre: its features projected by the true camera without noise or drift
+void track_selection(const Model& m, State& s, std::size_t c) {
+  const Tracker& tr = *m.tracker;
+  tr.update(s.images[c], s.image_frame[c], s.t, s.rng_tracker, s.tracked);
+  if (!m.grasp.enabled) return;
+  const FeatureVision& v = *m.vision;
+  const int ci = static_cast<int>(c);
+  const Pose cam = v.camera_pose(ci, s.arm.get(), s.arm_data.get(), s.q, true);
+  const CameraModel& model = *v.cameras()[c].actual;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (int f : tr.params().features) {
+    const auto& pt = std::get<ScenePoint>(v.scene()[static_cast<std::size_t>(f)].shape);
+    const Eigen::Vector3d world = v.feature_frame_pose(f, s.arm.get(), s.arm_data.get(), s.q, s.t) * pt.p;
+    const ImagePoint ip = model.project(cam.inverse() * world);
+    if (ip.visible) sum += ip.px, ++n;
+  }
+  s.world.true_centre = n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d::Constant(kNaN);
+  s.world.camera = cam.translation();
+}
+
 // Each listed camera: a frame captured of the true robot and scene when one is due, the frame
 // `latency` frames old delivered; the desired image from the nominal robot at q_des.
 void measure_listed_cameras(const Model& m, State& s) {
@@ -110,8 +137,9 @@ void measure_listed_cameras(const Model& m, State& s) {
       ring.schedule(timing.frame_rate, s.t);
     }
     s.images[c] = ring.delivered(timing.latency, s.image_frame[c]);
+    if (m.tracker && ci == m.tracker->params().camera && s.image_frame[c] != s.tracked.frame) track_selection(m, s, c);
     // a visual-servo law's goal is its s*, not an image of a joint reference
-    if (m.servo.camera < 0 && !m.skill.enabled) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
+    if (m.servo.camera < 0 && !m.skill.enabled && !m.tracker) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
   }
   if (m.servo.camera >= 0) s.servo_camera = v.camera_pose(m.servo.camera, s.arm.get(), s.arm_data.get(), s.q, true);
   if (m.skill.enabled) measure_skill_task(m, s);
@@ -167,7 +195,8 @@ void stage_dynamics(const Model& m, State& s) {
   if (s.disturbed) s.tau_dist = disturbance_at(m.errors.disturbance, s.t);
   if (s.arm && s.arm->kinematic()) return;  // velocity-controlled: qdd stays zero
   if (s.arm) {
-    s.qdd = s.arm->forward_dynamics(*s.arm_data, s.q, s.qd, s.tau + s.tau_dist);
+    s.qdd = m.grasp.enabled ? s.arm->forward_dynamics(*s.arm_data, s.q, s.qd, s.tau + s.tau_dist + s.tau_contact)
+                            : s.arm->forward_dynamics(*s.arm_data, s.q, s.qd, s.tau + s.tau_dist);
     return;
   }
   // The analytic SCARA: cos q2, sin q2 of this pose come from the kinematics of stage_measure.
@@ -223,13 +252,18 @@ State initial_state(const Model& m) {
   s.sensors_exact = m.faults.list.empty() && m.sensors.resolution.isZero(0.0) &&
                     m.sensors.noise.isZero(0.0);
   s.disturbed = !m.errors.disturbance.amplitude.isZero(0.0);
+  if (m.tracker) s.rng_tracker = Rng(m.seed, Stream::tracker);
+  if (m.grasp.enabled) {
+    s.rng_force = Rng(m.seed, Stream::force);
+    start_world(m, s);
+  }
   for (int i = 0; i < m.dof(); ++i) s.source[i] = s.source_prev[i] = m.sensors.source[i];
   return s;
 }
 
 void State::resize(int n) {
   for (JointVec* v : {&q, &qd, &q_img, &q_des_img, &q_sens, &qd_sens, &qd_vel, &q_sens_prev, &residual, &q_held, &e,
-                      &edot, &e_prev, &tau_cmd, &tau, &qd_ref, &integral, &tau_dist, &qdd, &ref.q, &ref.qd,
+                      &edot, &e_prev, &tau_cmd, &tau, &qd_ref, &integral, &tau_dist, &tau_contact, &qdd, &ref.q, &ref.qd,
                       &ref_switch.q, &ref_switch.qd})
     v->setZero(n);
   detected.setConstant(n, -1.0);
@@ -240,6 +274,7 @@ void evaluate(const Model& m, State& s) {
   stage_reference(m, s);
   stage_robot(m, s);
   stage_measure(m, s);
+  stage_world(m, s);
   stage_sense(m, s);
   stage_detect(m, s);
   stage_control(m, s);
@@ -272,6 +307,7 @@ RunResult run(const Model& m, long log_every, const std::function<void(const Sta
   RunResult result;
   result.metrics = Metrics(m.dof());
   if (m.skill.enabled) start_skill_metrics(result.metrics.skill, m);  // known before any step
+  if (m.grasp.enabled) start_grasp_metrics(result.metrics.grasp, m);
   State s = initial_state(m);
   const long n = step_count(m);
   for (long k = 0; k < n; ++k) {
@@ -282,6 +318,7 @@ RunResult run(const Model& m, long log_every, const std::function<void(const Sta
       char at[48];
       std::snprintf(at, sizeof at, "stopped at t = %g s: ", s.t);
       result.message = at + std::string(e.what());
+      if (m.grasp.enabled) note_grasp_failure(result.metrics.grasp, s, result.message);
       break;
     }
     accumulate(result.metrics, m, s);

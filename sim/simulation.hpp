@@ -1,7 +1,7 @@
 #pragma once
 // The step, as the thesis' flow chart (Fig 5.1):
 //   reference (recovery stop) -> robot (link-length error) -> measure (project, noise,
-//   digitise, recover joints) -> sense (joint sensors, faults) -> detect (residuals, switch to
+//   digitise, recover joints; the tracker) -> world (contact, force sensor, the hand) -> sense (joint sensors, faults) -> detect (residuals, switch to
 //   the camera) -> control (PD, saturation) -> dynamics (disturbance) -> integrate (velocity
 //   limits). A general model runs the same stages with its components in them: listed cameras
 //   in measure, a control law and the inner joint loop in control, a kinematic robot's exact
@@ -22,8 +22,12 @@ void stage_robot(const Model& m, State& s);
 // thesis cameras: (q, robot, ref.q, rng_image) => origins, img, q_img, origins_des, img_des,
 //   q_des_img; a general arm's joint vision: (q, arm, ref.q, rng_image) => q_img, q_des_img;
 //   listed cameras: (q, arm, t, ref.q, rng_camera, camera_frames) => camera_frames,
-//   image_frame, images, images_des; the servo camera's true pose => servo_camera
+//   image_frame, images, images_des; the servo camera's true pose => servo_camera; the tracker
+//   camera's new frame: (images, rng_tracker) => tracked, world.true_centre, world.camera
 void stage_measure(const Model& m, State& s);
+// a grasping scene: (q, qd, arm, phases.gripper_closed, objects, rng_force) => world (TCP,
+//   contact, held object, object poses), force, tau_contact (sim/grasp/world.hpp)
+void stage_world(const Model& m, State& s);
 // (q, qd, t, rng_sensors) => q_sens, qd_sens, sens_valid
 void stage_sense(const Model& m, State& s);
 // (q_sens, q_img, t) => residual, detected, source, t_switch, ref_switch; ref at the switch

@@ -2,9 +2,11 @@
 // The mutable state of a run. Each field names the stage that writes it.
 
 #include "sim/camera.hpp"
+#include "sim/grasp/memory.hpp"
 #include "sim/random.hpp"
 #include "sim/trajectory.hpp"
 #include "sim/vision/feature_vision.hpp"
+#include "sim/vision/tracker.hpp"
 
 #include <array>
 #include <memory>
@@ -100,6 +102,7 @@ struct ControlMemory {
   JointVec integral;  // inner loop: integral of qd_ref - qd (a position error), rad or m
   std::shared_ptr<RobotData> law_data;  // the law's scratch space (ControlLaw::make_data)
   ServoMemory servo;                    // visual-servo laws: the task
+  PhaseMemory phases;                   // phased laws: the phase, the estimate, the hand's command
 };
 
 // What a controller sees: time, the reference, delivered images (as joint values), sensor
@@ -117,6 +120,8 @@ struct Observation {
   std::vector<CameraImage> images;      // each listed camera's delivered image    (measure)
   std::vector<CameraImage> images_des;  // each listed camera's desired image      (measure)
   std::vector<long> image_frame;  // index of the frame each listed camera delivers  (measure)
+  TrackedSelection tracked;  // the tracker's selection on its camera's delivered frames (measure)
+  double force = 0.0;        // N, the hand's force sensor: the vertical push on it     (world)
   int dof() const { return static_cast<int>(q_img.size()); }
 };
 
@@ -146,6 +151,10 @@ struct State : Observation, ControlMemory {  // Joint-indexed vectors have the r
   ServoVec task_true;  // stereo skills: each primitive's true task error, 3 rows each, m (measure)
   Pose tool_pose = Pose::Identity();  // stereo skills: the tool frame's true world pose    (measure)
   Rng rng_camera;                  // the listed cameras' image noise                   (measure)
+  Rng rng_tracker;                 // the tracker's drift and random loss               (measure)
+  GraspWorld world;                // objects, contact, the held object                 (world)
+  Rng rng_force;                   // the force sensor's noise                          (world)
+  JointVec tau_contact;            // the contact's joint torques on an arm with dynamics (world)
   std::shared_ptr<RobotData> nominal_data;  // the nominal arm's scratch (desired images, inner loop)
 
   JointVec q_sens_prev;            // q_sens of the previous step (difference velocity) (sense)

@@ -102,7 +102,23 @@ CameraSpec read_camera(Reader& c, const Model& m, std::set<std::string>& names) 
     std::vector<ParameterOffset> off;
     for (const std::string& p : cam.nominal->parameter_names())
       if (e.has(p)) off.push_back({p, e.number(p.c_str(), 0.0)});
-    const Pose d = read_pose(e.section("mount"));
+    Pose d = read_pose(e.section("mount"));
+    // a hand-eye calibration's error at random: per-axis normal turn (rad) and shift (m) of the
+    // mount, drawn from the seed (the mount stream, cameras in list order)
+    if (e.has("random")) {
+      Reader rnd = e.section("random");
+      const double sr = rnd.number("rotation", 0.0, kNonNegative), st = rnd.number("translation", 0.0, kNonNegative);
+      rnd.finish();
+      static_assert(static_cast<int>(Stream::mount) > 0);
+      Rng rng(m.seed + static_cast<std::uint64_t>(names.size()), Stream::mount);  // this camera: the count so far
+      Vec3 w, t;
+      for (int i = 0; i < 3; ++i) w[i] = sr * rng.normal();
+      for (int i = 0; i < 3; ++i) t[i] = st * rng.normal();
+      Pose r = Pose::Identity();
+      r.translation() = t;
+      if (w.norm() > 0.0) r.linear() = Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
+      d = d * r;
+    }
     e.finish();
     cam.actual = cam.nominal->with_offsets(off);
     cam.mount_actual.frame_T_camera = cam.mount_nominal.frame_T_camera * d;
@@ -277,7 +293,7 @@ Pose read_pose(Reader r) {
   return p;
 }
 
-void read_camera_list(Reader& top, Model& m) {
+void read_camera_list(Reader& top, Model& m, std::vector<SceneFeature> extra) {
   const Node* cams = top.node("cameras");
   const Node* scene = top.node("scene");
   const Node& cams_at = cams ? *cams : *top.node("stereo_rig");
@@ -290,19 +306,25 @@ void read_camera_list(Reader& top, Model& m) {
   std::set<std::string> feature_names;
   Rng jitter_rng(m.seed, Stream::scene);  // the scene's jittered points, in scene order
   for (Reader& f : top.items("scene")) features.push_back(read_feature(f, m, feature_names, jitter_rng));
+  const std::size_t listed = features.size();
+  for (SceneFeature& f : extra) {
+    if (!feature_names.insert(f.name).second)
+      cfg::fail(*scene, "scene", "a feature named " + cfg::quote(f.name) + " clashes with an object's tracked feature");
+    features.push_back(std::move(f));
+  }
   if (cameras.empty()) cfg::fail(cams_at, "cameras", "expected at least one camera");
   if (features.empty())
     cfg::fail(scene ? *scene : cams_at, "scene", "missing: the features the cameras see (a list)");
   // The CSV packs camera and feature indices into a column's key (io/csv_writer.cpp).
   constexpr std::size_t kMaxCameras = 64, kMaxFeatures = 4096;
   if (cameras.size() > kMaxCameras) cfg::fail(cams_at, "cameras", "more than 64 cameras");
-  if (features.size() > kMaxFeatures) cfg::fail(*scene, "scene", "more than 4096 features");
+  if (features.size() > kMaxFeatures) cfg::fail(scene ? *scene : cams_at, "scene", "more than 4096 features");
   // Column names CAMERA_FEATURE_*: two pairs must not spell the same one (a_b + c, a + b_c).
   std::set<std::string> stems;
   for (std::size_t c = 0; c < cameras.size(); ++c)
     for (std::size_t f = 0; f < features.size(); ++f)
       if (!stems.insert(cameras[c].name + "_" + features[f].name).second)
-        cfg::fail(scene->seq[f], "scene[" + std::to_string(f) + "].name",
+        cfg::fail(f < listed ? scene->seq[f] : *top.node("objects"), f < listed ? "scene[" + std::to_string(f) + "].name" : "objects",
                   "camera " + cfg::quote(cameras[c].name) + " and feature " +
                       cfg::quote(features[f].name) + " make the same CSV column names as another pair");
   try {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/reader.hpp"
+#include "sim/vision/feature_vision.hpp"
 
 namespace vservo::decode {
 
@@ -42,7 +43,16 @@ void read_visual_servo(Reader& r, Model& m, const Pose* camera_to_target);
 // listed cameras.
 void read_stereo_skill(Reader& r, Model& m);
 
-// cameras (a list) and scene => m.vision. Needs m's robot (mounts and marks on its frames).
-void read_camera_list(Reader& top, Model& m);
+// cameras (a list) and scene => m.vision, the scene followed by `extra` (the objects'
+// features). Needs m's robot (mounts and marks on its frames).
+void read_camera_list(Reader& top, Model& m, std::vector<SceneFeature> extra = {});
+
+// table and objects => m.grasp's objects; returns their tracked features (scene points named
+// OBJECT_f1 .. OBJECT_fN in each object's frame) for the camera list's scene.
+std::vector<SceneFeature> read_grasp_objects(Reader& top, Model& m);
+// hand, contact, force_sensor, tracker => m.grasp, m.tracker. Needs m's robot and cameras.
+void read_grasp_rest(Reader& top, Model& m);
+// controller.type phases => m.law (a PhasedLaw), m.grasp's phase bookkeeping. Needs the tracker.
+void read_phased_law(Reader& r, Model& m);
 
 }  // namespace vservo::decode

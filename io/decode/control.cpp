@@ -4,6 +4,7 @@
 //   cartesian_velocity  a frame's pose or position error through the nominal Jacobian
 //   visual_servo        IBVS, PBVS, 2.5D on a listed camera's images (io/decode/servo.cpp)
 //   stereo_skill        Hager's positioning skills on two fixed cameras (io/decode/skills.cpp)
+//   phases              a phase sequencer (Koch 2010's grasp) on a tracker (io/decode/grasp.cpp)
 #include "io/decode/components.hpp"
 
 #include "sim/control/cartesian_velocity.hpp"
@@ -40,14 +41,15 @@ std::shared_ptr<const InnerLoop> read_inner(Reader r, int n) {
 }  // namespace
 
 void read_controller(Reader r, Model& m, const Pose* camera_to_target) {
-  enum class Type { pd, joint_velocity, cartesian_velocity, visual_servo, stereo_skill };
+  enum class Type { pd, joint_velocity, cartesian_velocity, visual_servo, stereo_skill, phases };
   const Node* type_node = r.node("type");
   const Type type = r.choice("type", Type::pd,
                              {{"pd", Type::pd},
                               {"joint_velocity", Type::joint_velocity},
                               {"cartesian_velocity", Type::cartesian_velocity},
                               {"visual_servo", Type::visual_servo},
-                              {"stereo_skill", Type::stereo_skill}});
+                              {"stereo_skill", Type::stereo_skill},
+                              {"phases", Type::phases}});
   const int n = m.dof();
   const bool kinematic = m.arm && m.arm->kinematic();
   const Node& at = type_node ? *type_node : r.anchor();
@@ -73,6 +75,8 @@ void read_controller(Reader r, Model& m, const Pose* camera_to_target) {
     read_visual_servo(r, m, camera_to_target);
   } else if (type == Type::stereo_skill) {
     read_stereo_skill(r, m);
+  } else if (type == Type::phases) {
+    read_phased_law(r, m);
   } else if (type == Type::joint_velocity) {
     const bool feedforward = r.boolean("feedforward", true);
     JointVelocityParams p;

@@ -54,7 +54,7 @@ py::dict run(const PyScenario& s) {
   out["columns"] = names;
   out["units"] = units;
   out["descriptions"] = what;
-  out["metrics_json"] = vservo::metrics_json(r, &sc.model.skill).dump();
+  out["metrics_json"] = vservo::metrics_json(r, &sc.model.skill, &sc.model.grasp).dump();
   out["message"] = r.message;
   return out;
 }

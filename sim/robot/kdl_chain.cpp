@@ -3,6 +3,9 @@
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
@@ -10,6 +13,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +41,22 @@ KDL::RigidBodyInertia make_inertia(double m, const Eigen::Vector3d& com, const E
   return KDL::RigidBodyInertia(
       m, to_kdl(com), KDL::RotationalInertia(Ic(0, 0), Ic(1, 1), Ic(2, 2), Ic(0, 1), Ic(0, 2), Ic(1, 2)));
 }
+
+// The inverse-kinematics solver of the chain up to one frame, made when first asked for.
+// LMA first; Newton-Raphson with the joints clamped to their ranges (NR_JL) when LMA's answer
+// leaves them.
+struct IkSolver {
+  IkSolver(KDL::Chain c, const KDL::JntArray& lo, const KDL::JntArray& hi)
+      : chain(std::move(c)), lma(chain, Eigen::Matrix<double, 6, 1>::Ones(), 1e-12, 500, 1e-15), fk(chain),
+        vel(chain), nr_jl(chain, lo, hi, fk, vel, 500, 1e-12), lower(lo), upper(hi), seed(chain.getNrOfJoints()),
+        out(chain.getNrOfJoints()) {}
+  KDL::Chain chain;
+  KDL::ChainIkSolverPos_LMA lma;
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainIkSolverVel_pinv vel;
+  KDL::ChainIkSolverPos_NR_JL nr_jl;
+  KDL::JntArray lower, upper, seed, out;
+};
 
 // Solvers and scratch of one run. The solvers keep a reference to the chain: the data holds
 // its own copy, so it stays valid whatever happens to the model.
@@ -67,7 +87,14 @@ struct KdlChainData final : RobotData {
   KDL::Wrenches f_ext;
   KDL::Frame frame;
   Eigen::LDLT<JointMat> ldlt;
+  std::vector<std::unique_ptr<IkSolver>> ik;  // per frame
 };
+
+// The angle of a rotation, accurate near zero (acos of the trace is not: ~1e-8 there).
+double rotation_angle(const Eigen::Matrix3d& R) {
+  const Eigen::Vector3d v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  return std::atan2(0.5 * v.norm(), 0.5 * (R.trace() - 1.0));
+}
 
 KdlChainData& data_of(RobotData& d) { return static_cast<KdlChainData&>(d); }
 
@@ -138,6 +165,55 @@ Pose KdlChainRobot::frame_pose(RobotData& rd, const JointVec& q, int frame) cons
     p.translation()[r] = d.frame.p[r];
   }
   return p;
+}
+
+bool KdlChainRobot::inverse_kinematics(RobotData& rd, int frame, const Pose& target, const JointVec& seed,
+                                       JointVec& q, IkResidual& residual) const {
+  KdlChainData& d = data_of(rd);
+  if (frame < 0 || frame >= static_cast<int>(frames_.size()))
+    throw std::out_of_range("kdl_chain: no frame " + std::to_string(frame));
+  if (d.ik.size() < frames_.size()) d.ik.resize(frames_.size());
+  auto& solver = d.ik[static_cast<std::size_t>(frame)];
+  if (!solver) {
+    KDL::Chain sub;
+    for (int s = 0; s <= frame; ++s) sub.addSegment(chain_.getSegment(static_cast<unsigned>(s)));
+    KDL::JntArray lo(sub.getNrOfJoints()), hi(sub.getNrOfJoints());
+    for (unsigned i = 0; i < sub.getNrOfJoints(); ++i) {
+      const JointLimits& l = limits_[i];
+      lo(i) = std::isfinite(l.lower) ? l.lower : -1e6;  // NR_JL wants numbers
+      hi(i) = std::isfinite(l.upper) ? l.upper : 1e6;
+    }
+    solver = std::make_unique<IkSolver>(sub, lo, hi);
+  }
+  const int m = static_cast<int>(solver->chain.getNrOfJoints());
+  q = seed;
+  if (m == 0) {
+    const Pose p = frame_pose(rd, q, frame);
+    residual = {(p.translation() - target.translation()).norm(), rotation_angle(p.linear().transpose() * target.linear())};
+    return residual.position < 1e-6 && residual.rotation < 1e-6;
+  }
+  solver->seed.data = seed.head(m);
+  KDL::Frame goal;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) goal.M(r, c) = target.linear()(r, c);
+    goal.p[r] = target.translation()[r];
+  }
+  solver->lma.CartToJnt(solver->seed, goal, solver->out);  // its code: converged or not, checked below
+  bool inside = true;
+  for (int i = 0; i < m; ++i)
+    inside = inside && solver->out(static_cast<unsigned>(i)) >= solver->lower(static_cast<unsigned>(i)) &&
+             solver->out(static_cast<unsigned>(i)) <= solver->upper(static_cast<unsigned>(i));
+  if (!inside) {
+    for (int i = 0; i < m; ++i) {
+      const auto k = static_cast<unsigned>(i);
+      solver->seed(k) = std::clamp(solver->seed(k), solver->lower(k), solver->upper(k));
+    }
+    solver->nr_jl.CartToJnt(solver->seed, goal, solver->out);
+  }
+  q.head(m) = solver->out.data;
+  const Pose p = frame_pose(rd, q, frame);
+  residual = {(p.translation() - target.translation()).norm(), rotation_angle(p.linear().transpose() * target.linear())};
+  return residual.position < 1e-6 && residual.rotation < 1e-6;
 }
 
 FrameJacobian KdlChainRobot::frame_jacobian(RobotData& rd, const JointVec& q, int frame) const {

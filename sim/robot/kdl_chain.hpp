@@ -45,6 +45,13 @@ class KdlChainRobot final : public RobotModel {
   JointVec inverse_dynamics(RobotData& d, const JointVec& q, const JointVec& qd,
                             const JointVec& qdd) const override;
 
+  // KDL's Levenberg-Marquardt solver (ChainIkSolverPos_LMA, unit weights, eps 1e-12) on the
+  // chain up to `frame`, from the seed, and where its answer leaves a joint's range KDL's
+  // Newton-Raphson with the joints clamped to their ranges (ChainIkSolverPos_NR_JL); converged: residual below 1e-6 m and 1e-6 rad (KDL's
+  // rotation error, an arccosine of the trace, resolves no finer near zero).
+  bool inverse_kinematics(RobotData& d, int frame, const Pose& target, const JointVec& seed,
+                          JointVec& q, IkResidual& residual) const override;
+
   // Per segment S: S.mass (kg), S.com_x, S.com_y, S.com_z (m, in S's frame), and S.length
   // (m, |translation of S's f_tip|, for segments where it is not zero). A mass or COM offset
   // keeps the inertia about the COM; a length offset scales the translation along itself

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <limits>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -93,6 +94,16 @@ class RobotModel {
     return q + dt * qd;
   }
 
+  // (target pose of `frame`, seed) => q with frame_pose(q, frame) = target, the joints before
+  // the frame solved from the seed, the others kept at the seed's values. Returns the
+  // position (m) and rotation (rad) residual of the solution in `residual`, and whether it met
+  // the backend's tolerance. A backend without inverse kinematics throws std::logic_error.
+  struct IkResidual {
+    double position = 0.0, rotation = 0.0;
+  };
+  virtual bool inverse_kinematics(RobotData& d, int frame, const Pose& target, const JointVec& seed,
+                                  JointVec& q, IkResidual& residual) const;
+
   // Parameters a scenario may offset for the true robot, and their nominal values.
   virtual std::vector<std::string> parameter_names() const = 0;
   virtual double parameter(std::string_view name) const = 0;
@@ -101,5 +112,10 @@ class RobotModel {
   virtual std::shared_ptr<const RobotModel> with_offsets(
       const std::vector<ParameterOffset>& offsets) const = 0;
 };
+
+inline bool RobotModel::inverse_kinematics(RobotData&, int, const Pose&, const JointVec&, JointVec&,
+                                           IkResidual&) const {
+  throw std::logic_error(std::string(type()) + ": no inverse kinematics");
+}
 
 }  // namespace vservo

@@ -263,6 +263,12 @@ void add_grasp_columns(std::vector<Column>& cols) {
   for (int k = 0; k < 3; ++k)
     add(kEst[k], "m", "the law's estimate of the object's tracked point, world (nan: none yet)",
         [](const State& s, int i) { return s.phases.has_estimate ? s.phases.estimate[i] : kNaN; }, k);
+  add("estimate_error", "m", "|estimate - the true tracked point| (nan: no estimate yet)",
+      [](const State& s, int) { return s.phases.has_estimate ? (s.phases.estimate - s.world.point).norm() : kNaN; });
+  static constexpr const char* kPoint[] = {"point_x", "point_y", "point_z"};
+  for (int k = 0; k < 3; ++k)
+    add(kPoint[k], "m", "the true tracked point: the centroid of the target's tracked features, world",
+        [](const State& s, int i) { return s.world.point[i]; }, k);
   static constexpr const char* kTarget[] = {"target_x", "target_y", "target_z"};
   for (int k = 0; k < 3; ++k)
     add(kTarget[k], "m", "the intermediate position the approach steers the TCP to, world (nan: none yet)",

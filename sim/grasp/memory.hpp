@@ -67,6 +67,7 @@ struct PhaseMemory {
 struct GraspWorld {
   std::vector<Pose> objects;   // each object's centre (world)
   int target = -1;             // the object the law is after
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // m: its tracked features' centroid (what the estimate estimates)
   grasp::ContactForce contact; // the table's and objects' push on the hand
   Pose tcp = Pose::Identity(); // the hand's true TCP
   Eigen::Vector3d camera = Eigen::Vector3d::Zero();  // the tracker camera's true position, m

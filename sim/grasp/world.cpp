@@ -7,6 +7,7 @@ void start_world(const Model& m, State& s) {
   s.world.objects.clear();
   for (const grasp::Object& o : g.objects) s.world.objects.push_back(o.pose(g.table));
   s.world.target = g.target;
+  s.world.point = s.world.objects[static_cast<std::size_t>(g.target)] * g.reference;
 }
 
 void update_world(const Model& m, State& s) {
@@ -27,6 +28,7 @@ void update_world(const Model& m, State& s) {
   }
   // the held object moves with the hand and touches nothing
   if (w.held >= 0) w.objects[static_cast<std::size_t>(w.held)] = w.tcp * w.tcp_T_object;
+  w.point = w.objects[static_cast<std::size_t>(g.target)] * g.reference;
   thread_local std::vector<grasp::Object> free_objects;
   thread_local std::vector<Pose> free_poses;
   free_objects.clear(), free_poses.clear();

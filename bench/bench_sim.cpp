@@ -15,6 +15,11 @@
 //     law, one camera seeing four points at 30 Hz)
 //   BM_IbvsIteration: ns per control iteration of the kinematic 4-point IBVS (a whole step:
 //     capture, features, L, pseudo-inverse, twist, exact integration)
+//   BM_StepKoch: ns per step of Koch's grasp (scenarios/koch/grasp.yaml: the velocity-resolved
+//     Panda, the camera's capture, the tracker, the contact, the phased law at 30 Hz)
+//   BM_KochIkUpdate: one inverse-kinematics update of the Panda's flange (KDL's LMA from the arm)
+//   BM_KochBatch: Koch's 20 trials (scenarios/koch/trials.yaml) with the default error model, no
+//     logging, one core: the batch's budget is a minute of CPU
 //   BM_PumaKdlForwardDynamics: one KDL forward dynamics of the PUMA 560
 //   BM_VispIbvs4PointsIteration: ns per control iteration of ViSP's four-point IBVS
 //     (tutorial-ibvs-4pts.cpp; bench/bench_visp.cpp), where ViSP is installed
@@ -28,6 +33,7 @@
 #include "io/trace_writer.hpp"
 #include "io/robot_description.hpp"
 #include "io/scenario.hpp"
+#include "io/sweep.hpp"
 #include "sim/simulation.hpp"
 #include "vision/render.hpp"
 #ifdef VSERVO_WITH_VISP
@@ -139,6 +145,36 @@ BENCHMARK(BM_StepFreeCamera);
 // error stays far from zero.
 void BM_IbvsIteration(benchmark::State& st) { step_of(st, "scenarios/vs/ibvs_4points.yaml", 100); }
 BENCHMARK(BM_IbvsIteration);
+
+void BM_StepKoch(benchmark::State& st) { step_of(st, "scenarios/koch/grasp.yaml"); }
+BENCHMARK(BM_StepKoch);
+
+void BM_KochIkUpdate(benchmark::State& st) {
+  const vservo::Model m = vservo::load_scenario("scenarios/koch/grasp.yaml").model;
+  auto data = m.arm->make_data();
+  const int frame = m.grasp.hand.frame;
+  const vservo::JointVec q0 = m.sim.q0;
+  vservo::Pose target = m.arm->frame_pose(*data, q0, frame);
+  target.translation() += vservo::Vec3(0.001, 0.0005, -0.001);  // one period's step of the approach
+  vservo::JointVec q;
+  vservo::RobotModel::IkResidual res;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(m.arm->inverse_kinematics(*data, frame, target, q0, q, res));
+  }
+}
+BENCHMARK(BM_KochIkUpdate)->Unit(benchmark::kMicrosecond);
+
+void BM_KochBatch(benchmark::State& st) {
+  const vservo::Sweep sweep(vservo::load_sweep_file("scenarios/koch/trials.yaml"));
+  std::vector<vservo::Model> models;
+  for (std::size_t i = 0; i < sweep.runs().size(); ++i) models.push_back(sweep.scenario_of(i).model);
+  for (auto _ : st) {
+    long steps = 0;
+    for (const vservo::Model& m : models) steps += vservo::run(m, 1 << 30, nullptr).steps;
+    benchmark::DoNotOptimize(steps);
+  }
+}
+BENCHMARK(BM_KochBatch)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The KDL serial-chain backend alone: one forward_dynamics of the PUMA 560 at a random state.
 void BM_PumaKdlForwardDynamics(benchmark::State& st) {

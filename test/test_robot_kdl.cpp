@@ -16,6 +16,7 @@
 #include "sim/dynamics.hpp"
 #include "sim/kinematics.hpp"
 #include "sim/robot/kdl_chain.hpp"
+#include "sim/robot/kinematic_arm.hpp"
 
 #include "support.hpp"
 
@@ -438,4 +439,57 @@ TEST_CASE("URDF errors name the file", "[robot][kdl]") {
   CHECK(m_branch.find("l1, l2") != std::string::npos);
   CHECK(vservo::load_urdf_robot(branched, {"", "l2"})->dof() == 1);
   CHECK(message(config("scara.urdf"), {"", "nowhere"}).find("'nowhere'") != std::string::npos);
+}
+
+TEST_CASE("KDL's inverse kinematics: the pose reached, within the ranges, or said unreachable", "[robot]") {
+  const auto panda = vservo::load_urdf_robot(std::string(VSERVO_SOURCE_DIR) + "/configs/panda.urdf");
+  auto d = panda->make_data();
+  const int tool = panda->dof() - 1 + 1;  // the flange: the frame after the last joint
+  REQUIRE(panda->frame_names()[static_cast<std::size_t>(tool)] == "panda_link8");
+  std::mt19937_64 rng(3);
+  int solved = 0;
+  for (int k = 0; k < 50; ++k) {
+    // a pose the arm reaches (forward kinematics of joints within the ranges), sought from a
+    // seed nearby: the forward kinematics of the answer is that pose
+    vservo::JointVec q_true(panda->dof()), seed(panda->dof());
+    for (int i = 0; i < panda->dof(); ++i) {
+      const vservo::JointLimits l = panda->joint_limits(i);
+      std::uniform_real_distribution<double> u(l.lower + 0.3, l.upper - 0.3);
+      q_true[i] = u(rng);
+      seed[i] = std::clamp(q_true[i] + 0.2 * (std::uniform_real_distribution<double>(-1, 1)(rng)), l.lower, l.upper);
+    }
+    const vservo::Pose target = panda->frame_pose(*d, q_true, tool);
+    vservo::JointVec q;
+    vservo::RobotModel::IkResidual res;
+    if (!panda->inverse_kinematics(*d, tool, target, seed, q, res)) continue;
+    ++solved;
+    const vservo::Pose got = panda->frame_pose(*d, q, tool);
+    CHECK((got.translation() - target.translation()).norm() < 1e-8);
+    CHECK(Eigen::AngleAxisd(got.linear().transpose() * target.linear()).angle() < 2e-6);
+    CHECK((got.translation() - target.translation()).norm() == Approx(res.position).margin(1e-12));
+    for (int i = 0; i < panda->dof(); ++i) {
+      CHECK(q[i] >= panda->joint_limits(i).lower - 1e-9);
+      CHECK(q[i] <= panda->joint_limits(i).upper + 1e-9);
+    }
+  }
+  CHECK(solved >= 45);
+  // beyond the arm's reach: no answer, the residual its distance at least
+  vservo::Pose far = vservo::Pose::Identity();
+  far.translation() = vservo::Vec3(2.0, 0.0, 0.5);
+  vservo::JointVec q;
+  vservo::RobotModel::IkResidual res;
+  CHECK_FALSE(panda->inverse_kinematics(*d, tool, far, vservo::JointVec::Zero(panda->dof()), q, res));
+  CHECK(res.position > 0.9);
+  // a kinematic arm answers as its chain, and has no dynamics
+  const vservo::KinematicArm k(panda);
+  vservo::JointVec qk;
+  vservo::RobotModel::IkResidual rk;
+  auto dk = k.make_data();
+  const vservo::Pose target = panda->frame_pose(*d, vservo::JointVec::Constant(7, 0.1), tool);
+  CHECK(k.inverse_kinematics(*dk, tool, target, vservo::JointVec::Zero(7), qk, rk) ==
+        panda->inverse_kinematics(*d, tool, target, vservo::JointVec::Zero(7), q, res));
+  CHECK(qk == q);
+  CHECK(k.kinematic());
+  CHECK_THROWS_AS(k.mass_matrix(*dk, q), std::logic_error);
+  CHECK(k.integrate(q, vservo::JointVec::Constant(7, 2.0), 0.5) == q + vservo::JointVec::Constant(7, 1.0));
 }

@@ -19,6 +19,8 @@
 #include "sim/control/stereo_skill.hpp"
 #include "sim/control/visual_servo.hpp"
 #include "sim/control/inner_loop.hpp"
+#include "sim/control/phases.hpp"
+#include "sim/vision/tracker.hpp"
 #include "sim/control/joint_velocity.hpp"
 #include "sim/estimators/puma_lines_vision.hpp"
 #include "sim/camera.hpp"
@@ -345,6 +347,28 @@ const std::string kSkill =
     "scene: [{name: S, frame: body}, {name: T, point: [0, 0.05, 0.03], frame: body},"
     " {name: P, point: [0.5, 0, 0.1]}, {name: Q, point: [0.5, 0.05, 0.14]}, {name: R, point: [0.5, -0.04, 0.2]}]\n"
     "controller: {type: stereo_skill, skills: [{tool: S, target: P}]}\n";
+// A free camera over a box, the phases law with each behaviour once: the grasping scene's and the
+// phases law's keys' base.
+const std::string kGrasp =
+    "robot: {type: free_body}\n"
+    "cameras: [{name: eye, size: [640, 480], focal_length: [525, 525], mount: {frame: body}}, {name: aside}]\n"
+    "objects: [{name: box, position: [0.03, -0.02]}, {name: ball, shape: sphere, position: [0.2, 0.1]}]\n"
+    "hand: {frame: body}\n"
+    "tracker: {object: box}\n"
+    "controller: {type: phases, motion: jacobian, phases: ["
+    "{name: c, do: center, until: {e_below: 1}}, {name: l, do: lateral}, {name: a, do: approach, until: {e_below: 0.001}},"
+    " {name: m, do: move, until: {force_above: 2}}, {name: g, do: gripper, until: {after: 0.5}}]}\n"
+    "initial: {q: [0, 0, 0.4, 3.141592653589793, 0, 0]}\n";
+// Koch's arm: the Panda, velocity-resolved, started from a camera pose (scenarios/koch/grasp.yaml,
+// its URDF's path made absolute: a scenario text has no folder).
+std::string koch_text() {
+  std::ifstream in(std::string(VSERVO_SOURCE_DIR) + "/scenarios/koch/grasp.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string rel = "../../configs/";
+  text.replace(text.find(rel), rel.size(), kConfigs);
+  return text;
+}
+const std::string kKoch = koch_text();
 // A scaled orthographic camera (it sees no lines).
 const std::string kOrtho = "robot: {type: free_body}\n"
                            "controller: {type: cartesian_velocity}\n"
@@ -372,6 +396,21 @@ const vservo::CartesianVelocityParams& cartesian(const vservo::Scenario& s) {
 }
 const vservo::VisualServoParams& servo(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::VisualServoLaw&>(*s.model.law).params();
+}
+const vservo::PhasedParams& phased(const vservo::Scenario& s) {
+  return dynamic_cast<const vservo::PhasedLaw&>(*s.model.law).params();
+}
+// A phase's behaviour's parameter by name (NaN: none of that name).
+double phase_param(const vservo::Scenario& s, std::size_t i, const std::string& name) {
+  for (const auto& [n, v] : phased(s).phases.at(i).behaviour->parameters())
+    if (n == name) return v;
+  return std::nan("");
+}
+const vservo::TrackerParams& tracker(const vservo::Scenario& s) { return s.model.tracker->params(); }
+// The first camera's nominal world pose with the robot at its initial joints.
+vservo::Pose camera_world(const vservo::Scenario& s) {
+  auto d = s.model.arm->make_data();
+  return s.model.vision->camera_pose(0, s.model.arm.get(), d.get(), s.model.sim.q0, false);
 }
 const vservo::StereoSkillParams& skill(const vservo::Scenario& s) {
   return dynamic_cast<const vservo::StereoSkillLaw&>(*s.model.law).params();
@@ -794,6 +833,137 @@ std::vector<KeyCheck> key_checks() {
          const vservo::Vec3 d = std::get<vservo::ScenePoint>(feature(s, 2).shape).p - vservo::Vec3(0.5, 0, 0.1);
          return d.lpNorm<Eigen::Infinity>() <= 0.005 && d.norm() > 0;
        }, 0, kSkill},
+      // the grasping scene and the phases law (the kGrasp base; Koch's arm: kKoch)
+      {"robot.kinematic", {}, [](const Scenario& s) { return s.model.arm->kinematic() && s.model.arm->dof() == 7; }, 0, kKoch},
+      {"initial.camera_pose.position", {"initial.camera_pose.position=[0.37, -0.01, 0.31]"},
+       [](const Scenario& s) { return (vservo::Vec3(0.37, -0.01, 0.31) - camera_world(s).translation()).norm() < 1e-6; }, 0, kKoch},
+      {"initial.camera_pose.look_at", {"initial.camera_pose.look_at=[0.6, 0.1, 0.0]"},
+       [](const Scenario& s) {
+         const vservo::Pose c = camera_world(s);
+         const vservo::Vec3 to = (vservo::Vec3(0.6, 0.1, 0.0) - c.translation()).normalized();
+         return to.dot(c.linear().col(2)) > 1 - 1e-9 && std::abs(c.linear().col(0).z()) < 1e-6;
+       }, 0, kKoch},
+      {"initial.camera_pose.seed", {"initial.camera_pose.seed=[0.5, -0.3, 0, -2.2, 0, 2.0, 0.785]"},
+       [](const Scenario& s) {
+         const vservo::JointVec q_default = vservo::scenario_from_text(kKoch, "probe.yaml").model.sim.q0;
+         return (s.model.sim.q0 - q_default).norm() > 1e-3 && (camera_world(s).translation() - vservo::Vec3(0.36, -0.02, 0.30)).norm() < 1e-6;
+       }, 0, kKoch},
+      {"initial.camera_pose.camera", {"initial.camera_pose.camera=hand_cam"},
+       [](const Scenario& s) { return (camera_world(s).translation() - vservo::Vec3(0.36, -0.02, 0.30)).norm() < 1e-6; }, 0, kKoch},
+      {"cameras[i].error.random.rotation", {"cameras.0.error.random.rotation=0.01"},
+       [](const Scenario& s) {
+         const double a = rotation_vector(camera(s).mount_nominal.frame_T_camera.inverse() * camera(s).mount_actual.frame_T_camera).norm();
+         return a > 0 && a < 0.1;
+       }, 0, kGrasp},
+      {"cameras[i].error.random.translation", {"cameras.0.error.random.translation=0.002"},
+       [](const Scenario& s) {
+         const vservo::Pose d = camera(s).mount_nominal.frame_T_camera.inverse() * camera(s).mount_actual.frame_T_camera;
+         return d.translation().norm() > 0 && d.translation().norm() < 0.02 && rotation_vector(d).norm() < 1e-12;
+       }, 0, kGrasp},
+      {"table.height", {"table.height=0.1"}, [](const Scenario& s) { return s.model.grasp.table == 0.1; }, 0, kGrasp},
+      {"objects[i].name", {"objects.1.name=orb"}, [](const Scenario& s) { return s.model.grasp.objects[1].name == "orb"; }, 0, kGrasp},
+      {"objects[i].label", {"objects.0.label=cube"}, [](const Scenario& s) { return s.model.grasp.objects[0].label == "cube"; }, 0, kGrasp},
+      {"objects[i].shape", {"objects.0.shape=cylinder", "objects.0.size=[0.05, 0.2, 0.05]"},
+       [](const Scenario& s) { return s.model.grasp.objects[0].shape == vservo::grasp::Shape::cylinder; }, 0, kGrasp},
+      {"objects[i].size", {"objects.0.size=[0.07, 0.04, 0.03]"},
+       [](const Scenario& s) { return s.model.grasp.objects[0].size == vservo::Vec3(0.07, 0.04, 0.03); }, 0, kGrasp},
+      {"objects[i].position", {"objects.0.position=[0.1, 0.2]"},
+       [](const Scenario& s) { return s.model.grasp.objects[0].position == Eigen::Vector2d(0.1, 0.2); }, 0, kGrasp},
+      {"objects[i].yaw", {"objects.0.yaw=0.4"}, [](const Scenario& s) { return s.model.grasp.objects[0].yaw == 0.4; }, 0, kGrasp},
+      {"objects[i].mass", {"objects.0.mass=1.5"}, [](const Scenario& s) { return s.model.grasp.objects[0].mass == 1.5; }, 0, kGrasp},
+      {"objects[i].features", {"objects.0.features=12"}, [](const Scenario& s) { return tracker(s).features.size() == 12; }, 0, kGrasp},
+      {"hand.frame", {"hand.frame=body"}, [](const Scenario& s) { return s.model.grasp.hand.frame == 0; }, 0, kGrasp},
+      {"hand.tcp.translation", {"hand.tcp.translation=[0, 0, 0.1]"},
+       [](const Scenario& s) { return s.model.grasp.hand.frame_T_tcp.translation() == vservo::Vec3(0, 0, 0.1) && phased(s).frame_T_tcp.translation().z() == 0.1; }, 0, kGrasp},
+      {"hand.tcp.rotation", {"hand.tcp.rotation=[0, 0, 0.5]"},
+       [](const Scenario& s) { return near_vec(rotation_vector(s.model.grasp.hand.frame_T_tcp), {0, 0, 0.5}); }, 0, kGrasp},
+      {"hand.opening", {"hand.opening=0.1"}, [](const Scenario& s) { return s.model.grasp.hand.opening == 0.1; }, 0, kGrasp},
+      {"hand.finger_length", {"hand.finger_length=0.06"}, [](const Scenario& s) { return s.model.grasp.hand.finger_length == 0.06; }, 0, kGrasp},
+      {"hand.finger_width", {"hand.finger_width=0.03"}, [](const Scenario& s) { return s.model.grasp.hand.finger_width == 0.03; }, 0, kGrasp},
+      {"hand.palm_size", {"hand.palm_size=0.05"}, [](const Scenario& s) { return s.model.grasp.hand.palm_size == 0.05; }, 0, kGrasp},
+      {"hand.grip_force", {"hand.grip_force=30"}, [](const Scenario& s) { return s.model.grasp.hand.grip_force == 30; }, 0, kGrasp},
+      {"hand.friction", {"hand.friction=0.7"}, [](const Scenario& s) { return s.model.grasp.hand.friction == 0.7; }, 0, kGrasp},
+      {"hand.lifted", {"hand.lifted=0.02"}, [](const Scenario& s) { return s.model.grasp.lifted == 0.02; }, 0, kGrasp},
+      {"contact.stiffness", {"contact.stiffness=2000"}, [](const Scenario& s) { return s.model.grasp.contact.stiffness == 2000; }, 0, kGrasp},
+      {"contact.damping", {"contact.damping=5"}, [](const Scenario& s) { return s.model.grasp.contact.damping == 5; }, 0, kGrasp},
+      {"force_sensor.noise", {"force_sensor.noise=0.2"}, [](const Scenario& s) { return s.model.grasp.force_noise == 0.2; }, 0, kGrasp},
+      {"tracker.camera", {"tracker.camera=aside", "cameras.1.mount.frame=body"}, [](const Scenario& s) { return tracker(s).camera == 1; }, 0, kGrasp},
+      {"tracker.object", {"tracker.object=ball"},
+       [](const Scenario& s) { return s.model.grasp.target == 1 && tracker(s).features.front() == 8; }, 0, kGrasp},
+      {"tracker.drift", {"tracker.drift=0.7"}, [](const Scenario& s) { return tracker(s).drift == 0.7; }, 0, kGrasp},
+      {"tracker.loss_rate", {"tracker.loss_rate=0.1"}, [](const Scenario& s) { return tracker(s).loss_rate == 0.1; }, 0, kGrasp},
+      {"tracker.border", {"tracker.border=6"}, [](const Scenario& s) { return tracker(s).border == 6; }, 0, kGrasp},
+      {"tracker.occluded", {"tracker.occluded=[[0, 0, 640, 40], [0, 400, 100, 480]]"},
+       [](const Scenario& s) { return tracker(s).occluded.size() == 2 && tracker(s).occluded[1] == Eigen::Vector4d(0, 400, 100, 480); }, 0, kGrasp},
+      {"tracker.min_features", {"tracker.min_features=5"}, [](const Scenario& s) { return tracker(s).min_features == 5; }, 0, kGrasp},
+      {"tracker.jumps", {"tracker.jumps=[{time: 1, shift: [2, 3]}, {time: 2, shift: [-2, -3]}]"},
+       [](const Scenario& s) { return tracker(s).jumps.size() == 2; }, 0, kGrasp},
+      {"tracker.jumps[i].time", {"tracker.jumps=[{time: 1.5}]"}, [](const Scenario& s) { return tracker(s).jumps[0].time == 1.5; }, 0, kGrasp},
+      {"tracker.jumps[i].shift", {"tracker.jumps=[{shift: [4, 5]}]"},
+       [](const Scenario& s) { return tracker(s).jumps[0].shift == Eigen::Vector2d(4, 5); }, 0, kGrasp},
+      {"controller.period", {"controller.period=0.05"}, [](const Scenario& s) { return phased(s).period == 0.05; }, 0, kGrasp},
+      {"controller.motion", {"controller.motion=inverse_kinematics"},
+       [](const Scenario& s) { return phased(s).motion == vservo::JointMotion::inverse_kinematics; }, 0, kKoch},
+      {"controller.ik_seed", {"controller.ik_seed=[0, 0, 0, -1.5, 0, 1.5, 0]"},
+       [](const Scenario& s) { return !phased(s).ik_seed_current && phased(s).ik_seed[3] == -1.5; }, 0, kKoch},
+      {"controller.centering", {"controller.centering=0.2"}, [](const Scenario& s) { return phased(s).centering == 0.2; }, 0, kGrasp},
+      {"controller.excursion", {"controller.excursion=0.5"}, [](const Scenario& s) { return phased(s).excursion == 0.5; }, 0, kGrasp},
+      {"controller.damping", {"controller.damping=0.01"}, [](const Scenario& s) { return phased(s).damping == 0.01; }, 0, kGrasp},
+      {"controller.rays", {"controller.rays=centre"},
+       [](const Scenario& s) { return phase_param(s, 1, "rays") == 1 && phase_param(s, 2, "rays") == 1; }, 0, kGrasp},
+      {"controller.phases", {}, [](const Scenario& s) { return phased(s).phases.size() == 5 && s.model.grasp.phase_names[4] == "g"; }, 0, kGrasp},
+      {"controller.phases[i].name", {"controller.phases.0.name=centre_it"},
+       [](const Scenario& s) { return phased(s).phases[0].name == "centre_it"; }, 0, kGrasp},
+      {"controller.phases[i].do", {"controller.phases.0.do=gripper"},
+       [](const Scenario& s) { return phased(s).phases[0].behaviour->type() == "gripper"; }, 0, kGrasp},
+      {"controller.phases[i].gain", {"controller.phases.0.gain=2.5", "controller.phases.2.gain=0.3"},
+       [](const Scenario& s) { return phase_param(s, 0, "gain") == 2.5 && phase_param(s, 2, "gain") == 0.3; }, 0, kGrasp},
+      {"controller.phases[i].baseline", {"controller.phases.1.baseline=0.04"},
+       [](const Scenario& s) { return phase_param(s, 1, "baseline") == 0.04 && phased(s).phases[1].until.travelled == 0.04; }, 0, kGrasp},
+      {"controller.phases[i].speed", {"controller.phases.1.speed=0.03", "controller.phases.3.speed=0.015"},
+       [](const Scenario& s) { return phase_param(s, 1, "speed") == 0.03 && phase_param(s, 3, "speed") == 0.015; }, 0, kGrasp},
+      {"controller.phases[i].axis", {"controller.phases.1.axis=y"}, [](const Scenario& s) { return phase_param(s, 1, "axis") == 1; }, 0, kGrasp},
+      {"controller.phases[i].sign", {"controller.phases.1.sign=-1"}, [](const Scenario& s) { return phase_param(s, 1, "sign") == -1; }, 0, kGrasp},
+      {"controller.phases[i].min_disparity", {"controller.phases.1.min_disparity=5"},
+       [](const Scenario& s) { return phase_param(s, 1, "min_disparity") == 5; }, 0, kGrasp},
+      {"controller.phases[i].offset", {"controller.phases.2.offset=[0, 0.01, 0.12]"},
+       [](const Scenario& s) { return phase_param(s, 2, "offset_y") == 0.01 && phase_param(s, 2, "offset_z") == 0.12 && s.model.grasp.approach_offset.z() == 0.12; }, 0, kGrasp},
+      {"controller.phases[i].max_speed", {"controller.phases.2.max_speed=0.04"},
+       [](const Scenario& s) { return phase_param(s, 2, "max_speed") == 0.04; }, 0, kGrasp},
+      {"controller.phases[i].rotation_gain", {"controller.phases.2.rotation_gain=2"},
+       [](const Scenario& s) { return phase_param(s, 2, "rotation_gain") == 2; }, 0, kGrasp},
+      {"controller.phases[i].excitation.gain", {"controller.phases.2.excitation.gain=0.4"},
+       [](const Scenario& s) { return phase_param(s, 2, "excitation_gain") == 0.4; }, 0, kGrasp},
+      {"controller.phases[i].excitation.max", {"controller.phases.2.excitation.max=0.03"},
+       [](const Scenario& s) { return phase_param(s, 2, "excitation_max") == 0.03; }, 0, kGrasp},
+      {"controller.phases[i].excitation.frequency", {"controller.phases.2.excitation.frequency=0.3"},
+       [](const Scenario& s) { return phase_param(s, 2, "excitation_frequency") == 0.3; }, 0, kGrasp},
+      {"controller.phases[i].triangulation.method", {"controller.phases.2.triangulation.method=midpoint"},
+       [](const Scenario& s) { return phase_param(s, 2, "method") == 1; }, 0, kGrasp},
+      {"controller.phases[i].triangulation.window", {"controller.phases.2.triangulation.window=40"},
+       [](const Scenario& s) { return phase_param(s, 2, "window") == 40; }, 0, kGrasp},
+      {"controller.phases[i].triangulation.min_angle", {"controller.phases.2.triangulation.min_angle=0.01"},
+       [](const Scenario& s) { return phase_param(s, 2, "min_angle") == 0.01; }, 0, kGrasp},
+      {"controller.phases[i].freeze_within", {"controller.phases.2.freeze_within=0.02"},
+       [](const Scenario& s) { return phase_param(s, 2, "freeze_within") == 0.02; }, 0, kGrasp},
+      {"controller.phases[i].direction", {"controller.phases.3.direction=[0, 0, -2]"},
+       [](const Scenario& s) { return phase_param(s, 3, "direction_z") == -1; }, 0, kGrasp},
+      {"controller.phases[i].close", {"controller.phases.4.close=false"}, [](const Scenario& s) { return phase_param(s, 4, "close") == 0; }, 0, kGrasp},
+      {"controller.phases[i].until.e_below", {"controller.phases.0.until.e_below=2"},
+       [](const Scenario& s) { return phased(s).phases[0].until.e_below == 2; }, 0, kGrasp},
+      {"controller.phases[i].until.updates", {"controller.phases.0.until.updates=4"},
+       [](const Scenario& s) { return phased(s).phases[0].until.updates == 4; }, 0, kGrasp},
+      {"controller.phases[i].until.travelled", {"controller.phases.3.until.travelled=0.1"},
+       [](const Scenario& s) { return phased(s).phases[3].until.travelled == 0.1; }, 0, kGrasp},
+      {"controller.phases[i].until.force_above", {"controller.phases.3.until.force_above=4"},
+       [](const Scenario& s) { return phased(s).phases[3].until.force_above == 4 && s.model.grasp.force_threshold == 4 && s.model.grasp.descent_phase == 3; }, 0, kGrasp},
+      {"controller.phases[i].until.after", {"controller.phases.4.until.after=0.7"},
+       [](const Scenario& s) { return phased(s).phases[4].until.after == 0.7; }, 0, kGrasp},
+      {"controller.phases[i].timeout", {"controller.phases.0.timeout=3"}, [](const Scenario& s) { return phased(s).phases[0].timeout == 3; }, 0, kGrasp},
+      {"controller.phases[i].max_travel", {"controller.phases.3.max_travel=0.2"},
+       [](const Scenario& s) { return phased(s).phases[3].max_travel == 0.2; }, 0, kGrasp},
+      {"controller.phases[i].on_limit", {"controller.phases.3.on_limit=no_contact"},
+       [](const Scenario& s) { return phased(s).phases[3].on_limit == vservo::GraspFailure::no_contact; }, 0, kGrasp},
       {"controller.inner.type", {"controller.inner.type=computed_torque"},
        [](const Scenario& s) { return s.model.inner->type == vservo::InnerLoopType::computed_torque; }, 0, kPumaVel},
       {"controller.inner.kv", {"controller.inner.kv=[1, 2, 3, 4, 5, 6]"},
@@ -1019,7 +1189,7 @@ TEST_CASE("every documented key reaches its Model field", "[scenario]") {
     INFO(c.key << " on " << c.base);
     CHECK(c.ok(vservo::scenario_from_text(c.base, "probe.yaml", c.sets)));
   }
-  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel, kServo, kSkill}) {
+  for (const std::string& base : {kScaraKdl, kPuma, kDh, kPumaLines, kFreeCam, kOrtho, kPumaVel, kServo, kSkill, kGrasp, kKoch}) {
     std::set<std::string> resolved;
     leaf_keys(vservo::scenario_from_text(base, "probe.yaml").resolved, "", resolved);
     for (std::string k : resolved) {

@@ -258,7 +258,8 @@ void read_phased_law(Reader& r, Model& m) {
         l.baseline = ph.number("baseline", l.baseline, kPositive);
         l.speed = ph.number("speed", l.speed, kPositive);
         l.axis = ph.choice("axis", 0, {{"x", 0}, {"y", 1}});
-        l.sign = ph.choice("sign", 1.0, {{"+", 1.0}, {"-", -1.0}});
+        l.sign = ph.number("sign", 1.0);
+        if (l.sign != 1.0 && l.sign != -1.0) cfg::fail(*ph.node("sign"), ph.sub("sign"), "expected 1 or -1");
         l.min_disparity = ph.number("min_disparity", l.min_disparity, kPositive);
         l.rays = rays_of;
         default_travel = l.baseline;

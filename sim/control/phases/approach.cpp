@@ -44,6 +44,13 @@ class Approach final : public Behaviour {
     out.w = m.frozen ? Vec3::Zero() : centering_rate(c, p_.rotation_gain, e_px);
     out.v = step / c.period + out.w.cross(p - c.camera.translation());  // the turn about the camera's centre
   }
+  std::vector<std::pair<std::string, double>> parameters() const override {
+    return {{"gain", p_.gain}, {"offset_x", p_.offset.x()}, {"offset_y", p_.offset.y()}, {"offset_z", p_.offset.z()},
+            {"max_speed", p_.max_speed}, {"rotation_gain", p_.rotation_gain}, {"excitation_gain", p_.excitation_gain},
+            {"excitation_max", p_.excitation_max}, {"excitation_frequency", p_.excitation_frequency},
+            {"method", static_cast<double>(p_.method)}, {"window", p_.window}, {"min_angle", p_.min_angle},
+            {"freeze_within", p_.freeze_within}, {"rays", static_cast<double>(p_.rays)}};
+  }
 
  private:
   // the new ray through the selection's centre, and the estimate from the rays kept

@@ -8,7 +8,10 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "sim/camera/pinhole.hpp"
 #include "sim/state.hpp"
@@ -44,6 +47,8 @@ class Behaviour {
   virtual void update(const Context& c, PhaseMemory& m, Motion& out) const = 0;
   // At the guard that ends the phase; may fail the run (throws ModelFailure, memory's failure set).
   virtual void leave(const Context&, PhaseMemory&) const {}
+  // Its parameters by name (SI units, choices as their index): for the sidecar and the tests.
+  virtual std::vector<std::pair<std::string, double>> parameters() const = 0;
 };
 
 // The centering P law of Koch's eq. (3.1): turn the camera about its x (pitch) and y (yaw)

@@ -23,6 +23,7 @@ class Center final : public Behaviour {
     out.w = centering_rate(c, p_.gain, m.e);
     out.v = out.w.cross(c.tcp.translation() - c.camera.translation());  // about the camera's centre
   }
+  std::vector<std::pair<std::string, double>> parameters() const override { return {{"gain", p_.gain}}; }
 
  private:
   CenterParams p_;

@@ -13,6 +13,7 @@ class Gripper final : public Behaviour {
     out = Motion{};
     m.e = 0.0;
   }
+  std::vector<std::pair<std::string, double>> parameters() const override { return {{"close", p_.close ? 1.0 : 0.0}}; }
 
  private:
   GripperParams p_;

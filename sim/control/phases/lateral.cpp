@@ -80,6 +80,10 @@ class Lateral final : public Behaviour {
     m.initial_estimate = m.estimate;
     m.has_estimate = true;
   }
+  std::vector<std::pair<std::string, double>> parameters() const override {
+    return {{"baseline", p_.baseline}, {"speed", p_.speed}, {"axis", p_.axis}, {"sign", p_.sign},
+            {"min_disparity", p_.min_disparity}, {"rays", static_cast<double>(p_.rays)}};
+  }
 
  private:
   LateralParams p_;

@@ -13,6 +13,10 @@ class Move final : public Behaviour {
     out.w.setZero();
     m.e = m.travelled;
   }
+  std::vector<std::pair<std::string, double>> parameters() const override {
+    return {{"direction_x", p_.direction.x()}, {"direction_y", p_.direction.y()}, {"direction_z", p_.direction.z()},
+            {"speed", p_.speed}};
+  }
 
  private:
   MoveParams p_;

@@ -130,7 +130,7 @@ void print_summary(const vservo::Scenario& sc, const vservo::RunResult& r, doubl
   if (grasp) {
     const vservo::GraspMetrics& g = r.metrics.grasp;
     std::printf("  grasp: %s\n", vservo::grasp_outcome(r).c_str());
-    std::printf("  %-26s %12.6g px (tracked against true centre, last tracked frame)\n", "2-D error", g.error_2d);
+    std::printf("  %-26s %12.6g px (tracked against true centre, when the tracking ended)\n", "2-D error", g.error_2d);
     std::printf("  %-26s %12.6g cm (TCP at the approach's end against the target)\n", "3-D error", 100.0 * g.error_3d);
     std::printf("  %-26s %12.6g cm (initial %.6g cm; change of the estimate %.6g cm)\n", "estimate error",
                 100.0 * g.est_error_final, 100.0 * g.est_error_initial, 100.0 * g.delta_est);

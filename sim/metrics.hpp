@@ -65,7 +65,7 @@ struct GraspMetrics {
   bool success = false;        // held and lifted at the end
   GraspFailure failure = GraspFailure::none;
   std::string reason;          // the failure in words ("" when it succeeded)
-  double error_2d = kNaN;      // px: the tracked centre against the true one, last tracked frame
+  double error_2d = kNaN;      // px: the tracked centre against the true one when the tracking ended (the approach froze)
   double error_3d = kNaN;      // m: the TCP at the approach's end against the true target + offset
   double est_error_initial = kNaN, est_error_final = kNaN;  // m: |estimate - the tracked point|
   double delta_est = kNaN;     // m: |final - initial estimate|

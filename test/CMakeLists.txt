@@ -14,7 +14,9 @@ if(TARGET vservo_warnings)
 endif()
 
 include(Catch)
-catch_discover_tests(vservo-tests)
+# --warn NoTests: a name ctest cannot pass whole (a ';' splits it, as CMake lists do) matches no
+# test case and fails, instead of passing with nothing run.
+catch_discover_tests(vservo-tests EXTRA_ARGS --warn NoTests)
 
 # Closed-loop tests read the shipped scenarios.
 target_compile_definitions(vservo-tests PRIVATE VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -169,7 +169,7 @@ TEST_CASE("the pinhole model sees what project of a PinholeCamera sees", "[featu
   }
 }
 
-TEST_CASE("visibility: pinhole behind outside seen; orthographic sees any depth", "[feature-vision]") {
+TEST_CASE("visibility: pinhole behind outside seen, orthographic sees any depth", "[feature-vision]") {
   const PinholeModel pin(plain(), 0.01);
   CHECK(pin.project(Vector3d(0.0, 0.0, 0.01)).why == Visibility::behind);  // Z = near
   CHECK(pin.project(Vector3d(0.0, 0.0, -1.0)).why == Visibility::behind);
@@ -423,7 +423,7 @@ TEST_CASE("image noise: clipped, one draw per coordinate in scene order, reprodu
   CHECK(std::memcmp(b1.data(), b3.data(), b1.size() * sizeof(double)) != 0);
 }
 
-TEST_CASE("a line needs a pinhole camera; lines and segments have the documented layout",
+TEST_CASE("a line needs a pinhole camera, lines and segments have the documented layout",
           "[feature-vision]") {
   SceneFeature line;
   line.name = "edge";

@@ -93,7 +93,7 @@ TEST_CASE("Depth from a sideways move and back-projection are exact on exact pro
   CHECK(worst_point < 1e-9);
 }
 
-TEST_CASE("Triangulation: exact for rays through a point; midpoint and least squares agree on two rays", "[grasp]") {
+TEST_CASE("Triangulation: exact for rays through a point, midpoint and least squares agree on two rays", "[grasp]") {
   Rng rng(11, Stream::scene);
   double exact_mid = 0.0, exact_ls = 0.0, agree = 0.0, perpendicular = 0.0, gradient = 0.0;
   for (int k = 0; k < 200; ++k) {
@@ -286,7 +286,7 @@ TEST_CASE("The contact's joint torques do the contact forces' virtual work", "[g
   }
 }
 
-TEST_CASE("The guarded descent stops within a control period; the penetration stays in its bound", "[grasp]") {
+TEST_CASE("The guarded descent stops within a control period, the penetration within its bound", "[grasp]") {
   // noise-free force sensor, one contact stiffness and speed: the force crosses the threshold
   // at a penetration of at most (F - c v) / k (one point touching; more touch sooner) and the
   // hand moves on for at most one period T at v

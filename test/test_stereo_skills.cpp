@@ -249,7 +249,7 @@ TEST_CASE("stereo: a point moved onto the baseline, beyond or between the camera
   }
 }
 
-TEST_CASE("stereo: image_line is the oriented unit-normal line; its normalisation Jacobian", "[skills]") {
+TEST_CASE("stereo: image_line is the oriented unit-normal line, and its normalisation Jacobian", "[skills]") {
   Rng g(kSeed + 1);
   Worst through, dist, norm_jac;
   for (int i = 0; i < kDraws; ++i) {
@@ -505,7 +505,7 @@ std::vector<std::unique_ptr<const Skill>> skills_of(std::initializer_list<std::p
 
 }  // namespace
 
-TEST_CASE("skills: Jacobian rank 3, 2, 2; alignment 4, positioned alignment 5, rigid link 6", "[skills]") {
+TEST_CASE("skills: Jacobian rank 3, 2, 2, alignment 4, positioned alignment 5, rigid link 6", "[skills]") {
   Rng g(kSeed + 7);
   using T = SkillType;
   // scene points: 0..3 tool (A, B on line L; C, D on line M), 4..6 target (P, S, T)

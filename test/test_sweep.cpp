@@ -193,7 +193,7 @@ TEST_CASE("zip and list-valued axes parse: commas inside brackets and quotes do 
         "together (zip) with 'controller.kp.2', which has 3 values: give each key of a zip as many");
 }
 
-TEST_CASE("zipped axes pair their values; zip groups and plain axes multiply", "[sweep]") {
+TEST_CASE("zipped axes pair their values, zip groups and plain axes multiply", "[sweep]") {
   vservo::SweepSpec sp;
   sp.scenario = std::string(VSERVO_SOURCE_DIR) + "/scenarios/traj3.yaml";
   sp.sets = {"simulation.duration=0.05"};

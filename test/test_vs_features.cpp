@@ -169,7 +169,7 @@ TEST_CASE("pose and pose_vector: round trip", "[vs_features]") {
   }
 }
 
-TEST_CASE("theta u interaction: finite differences; the + sign holds", "[vs_features]") {
+TEST_CASE("theta u interaction: finite differences, the + sign holds", "[vs_features]") {
   Rng g(kSeed + 2);
   CHECK(theta_u_interaction(Vector3d::Zero()) == Matrix3d::Identity());
   // the textbook form with "+", on both sides of the small-angle series' switch

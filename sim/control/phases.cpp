@@ -108,14 +108,15 @@ void PhasedLaw::control(const Observation& o, double dt, ControlMemory& mem) con
       m.travelled = (point(ph) - m.enter_point).norm();
       if (ph.behaviour->tracks(m) && o.tracked.lost) {
         char msg[256];
-        int n = std::snprintf(msg, sizeof msg, "features lost in phase %s: %d of %zu tracks left (at least %d needed)",
-                              ph.name.c_str(), o.tracked.alive, o.tracked.tracks.size(), o.tracked.needed);
-        for (const Track& tr : o.tracked.tracks)
-          if (!tr.alive && n > 0 && n < static_cast<int>(sizeof msg)) {
-            n += std::snprintf(msg + n, sizeof msg - static_cast<std::size_t>(n), ", the last %s", loss_text(tr.lost));
-            break;
-          }
+        std::snprintf(msg, sizeof msg, "features lost in phase %s: %d of %zu tracks left (at least %d needed)",
+                      ph.name.c_str(), o.tracked.alive, o.tracked.tracks.size(), o.tracked.needed);
         std::string why = msg;
+        // how the others went, by cause
+        for (const TrackLoss kind : {TrackLoss::outside, TrackLoss::border, TrackLoss::behind, TrackLoss::occluded, TrackLoss::random}) {
+          int count = 0;
+          for (const Track& tr : o.tracked.tracks) count += !tr.alive && tr.lost == kind;
+          if (count > 0) why += ", " + std::to_string(count) + " " + loss_text(kind);
+        }
         if (m.max_excursion > p_.excursion) {
           std::snprintf(msg, sizeof msg, ", after an inverse-kinematics excursion (a joint step of %.3g rad)", m.max_excursion);
           why += msg;

@@ -28,6 +28,8 @@ CSV the CLI wrote (its JSON sidecar beside it); several runs are a list of them.
     hager.figure(map, region)    Hager 1997 IV-D (vservo.analysis.hager): min Re eig M over the
                                  vergence and baseline errors, the stable set of a rig; the
                                  panels alone: hager.eigen_map(ax, map), hager.stable_region(ax, ...)
+    vservo.plot.koch             Koch 2010's panels (import it: it loads matplotlib):
+                                 estimate_errors, trajectory_3d, centre_image, study, descent
     save(fig, path)              write a figure, or figures with save_all([(fig, path), ...])
     options                      dpi, decimation (buckets, path_points), layout, font sizes
 

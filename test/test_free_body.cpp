@@ -96,7 +96,7 @@ TEST_CASE("free body pose is (t AngleAxis(theta u)) and its Jacobian the identit
   CHECK_THROWS_AS(b.frame_pose(*d, q, 1), std::out_of_range);
 }
 
-TEST_CASE("free body step equals an RK4 integration of dT/dt = T [v_body]^", "[free-body]") {
+TEST_CASE("free body step equals an RK4 integration of dT/dt = T times the hat of v_body", "[free-body]") {
   const FreeBody b;
   const JointVec q = q_of(kT0, kR0);
   for (double dt : {0.01, 0.3, 1.0, 2.0}) {

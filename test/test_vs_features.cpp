@@ -374,7 +374,7 @@ TEST_CASE("2.5D: interaction matrix against finite differences", "[vs_features]"
   CHECK(whole.error <= kTol);
 }
 
-TEST_CASE("angle_difference: wrapped into (-pi, pi]", "[vs_features]") {
+TEST_CASE("angle_difference: wrapped into -pi (open) to pi (closed)", "[vs_features]") {
   CHECK(angle_difference(1.5, 0.5) == 1.0);
   CHECK(angle_difference(0.0, 0.0) == 0.0);
   CHECK(angle_difference(kPi, 0.0) == kPi);

@@ -8,8 +8,8 @@
 # scenarios/koch/trials.yaml (default and noise-free), the studies of scenarios/koch/studies/,
 # the grasp, recovery and failure runs into runs/koch/ (scratch: each sweep's folder is
 # replaced), the figures into docs/figures/koch/, the page docs/koch2010.md, written in full.
-# JOBS (default 2) parallel runs of a sweep. Budget: under 2 minutes of CPU on 2 cores
-# (/usr/bin/time -v scripts/reproduce_koch.sh); the same bytes on a rerun.
+# JOBS (default 2) parallel runs of a sweep. About 720 runs: under 3 minutes of CPU, 1.5 minutes
+# on 2 cores (/usr/bin/time -v scripts/reproduce_koch.sh); the same bytes on a rerun.
 #
 # Fails with a one-line message and a non-zero exit if the binary is missing, a run fails or
 # the page cannot be written. The report prints one line per step on stderr.

@@ -272,7 +272,7 @@ TEST_CASE("The contact's joint torques do the contact forces' virtual work", "[g
   update_world(m, s);
   REQUIRE(s.world.contact.force > 0.0);
   // tau_j = sum_i F_i . d p_i / d q_j, the points' derivatives by central differences
-  const std::vector<Vec3> local = m.grasp.hand.contact_points();
+  const auto local = m.grasp.hand.contact_points();
   const double h = 1e-7;
   for (int j = 0; j < m.dof(); ++j) {
     JointVec qp = s.q, qm = s.q;

@@ -96,19 +96,20 @@ std::vector<Vec3> surface_features(const Object& o, int count) {
   return out;
 }
 
-std::vector<Vec3> Hand::contact_points() const {
-  std::vector<Vec3> p;
+std::array<Vec3, Hand::kContactPoints> Hand::contact_points() const {
+  std::array<Vec3, kContactPoints> p;
+  std::size_t i = 0;
   for (double sx : {-1.0, 1.0})
-    for (double sy : {-1.0, 1.0}) p.emplace_back(sx * 0.5 * opening, sy * 0.5 * finger_width, 0.0);
-  p.emplace_back(0.0, 0.0, -finger_length);
+    for (double sy : {-1.0, 1.0}) p[i++] = Vec3(sx * 0.5 * opening, sy * 0.5 * finger_width, 0.0);
+  p[i++] = Vec3(0.0, 0.0, -finger_length);
   for (double sx : {-1.0, 1.0})
-    for (double sy : {-1.0, 1.0}) p.emplace_back(sx * 0.5 * palm_size, sy * 0.5 * palm_size, -finger_length);
+    for (double sy : {-1.0, 1.0}) p[i++] = Vec3(sx * 0.5 * palm_size, sy * 0.5 * palm_size, -finger_length);
   return p;
 }
 
 ContactForce contact_force(const ContactModel& c, const std::vector<Vec3>& points,
                            const std::vector<Vec3>& velocities, double table,
-                           const std::vector<Object>& objects, const std::vector<Pose>& poses) {
+                           const std::vector<Object>& objects, const std::vector<Pose>& poses, int skip) {
   ContactForce out;
   out.point_forces.setZero(3, static_cast<Eigen::Index>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -116,6 +117,7 @@ ContactForce contact_force(const ContactModel& c, const std::vector<Vec3>& point
     double top = table;
     int on = -1;
     for (std::size_t k = 0; k < objects.size(); ++k) {
+      if (static_cast<int>(k) == skip) continue;
       const double h = surface_height(objects[k], poses[k], p.x(), p.y());
       if (h > top) top = h, on = static_cast<int>(k);
     }

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,8 @@ struct Hand {
   double grip_force = 20.0;          // N, each finger's squeeze when closed
   double friction = 0.5;             // finger-object Coulomb coefficient
   // The contact points in the TCP frame (the fingertips at z = 0, the palm at z = -finger_length).
-  std::vector<Vec3> contact_points() const;
+  static constexpr int kContactPoints = 9;
+  std::array<Vec3, kContactPoints> contact_points() const;
 };
 
 struct ContactModel {
@@ -77,10 +79,10 @@ struct ContactForce {
   Eigen::Matrix<double, 3, Eigen::Dynamic> point_forces;  // per contact point, world, N
 };
 // (the contact points in the world and their velocities, the table height, each object and its
-// pose) => the force
+// pose, an object to leave out: the one held, or -1) => the force
 ContactForce contact_force(const ContactModel& c, const std::vector<Vec3>& points,
                            const std::vector<Vec3>& velocities, double table,
-                           const std::vector<Object>& objects, const std::vector<Pose>& poses);
+                           const std::vector<Object>& objects, const std::vector<Pose>& poses, int skip = -1);
 
 // Whether closing the hand at the TCP pose `tcp` (world) catches the object: it fits between
 // the open fingers along the closing direction, its centre is between the fingertips, the

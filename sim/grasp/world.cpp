@@ -19,7 +19,7 @@ void update_world(const Model& m, State& s) {
   const FrameJacobian J = arm.frame_jacobian(*s.arm_data, s.q, g.hand.frame);
   const Eigen::Matrix<double, 6, 1> xi = J * s.qd;  // the frame's origin velocity, angular velocity
   thread_local std::vector<Vec3> points, velocities;
-  const std::vector<Vec3> local = g.hand.contact_points();
+  const auto local = g.hand.contact_points();
   points.resize(local.size());
   velocities.resize(local.size());
   for (std::size_t i = 0; i < local.size(); ++i) {
@@ -29,12 +29,7 @@ void update_world(const Model& m, State& s) {
   // the held object moves with the hand and touches nothing
   if (w.held >= 0) w.objects[static_cast<std::size_t>(w.held)] = w.tcp * w.tcp_T_object;
   w.point = w.objects[static_cast<std::size_t>(g.target)] * g.reference;
-  thread_local std::vector<grasp::Object> free_objects;
-  thread_local std::vector<Pose> free_poses;
-  free_objects.clear(), free_poses.clear();
-  for (std::size_t k = 0; k < g.objects.size(); ++k)
-    if (static_cast<int>(k) != w.held) free_objects.push_back(g.objects[k]), free_poses.push_back(w.objects[k]);
-  w.contact = grasp::contact_force(g.contact, points, velocities, g.table, free_objects, free_poses);
+  w.contact = grasp::contact_force(g.contact, points, velocities, g.table, g.objects, w.objects, w.held);
   s.force = w.contact.force + (g.force_noise > 0.0 ? g.force_noise * s.rng_force.normal() : 0.0);
   if (!arm.kinematic()) {
     // each contact point's force through its point Jacobian: (J_v - [r]x J_w)^T F

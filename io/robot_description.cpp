@@ -4,9 +4,9 @@
 #include <kdl/chain.hpp>
 #include <urdf_parser/urdf_parser.h>
 
-#include <fstream>
+#include "io/config_tree.hpp"
+
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 
 namespace vservo {
@@ -89,12 +89,10 @@ std::shared_ptr<const KdlChainRobot> load_urdf_robot(const std::filesystem::path
   const std::string where = file.string() + ": ";
   auto fail = [&](const std::string& what) { return std::runtime_error(where + what); };
 
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw fail("cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // A regular file of bounded size, as a scenario is: /dev/zero or a FIFO must not hang the loader.
+  const std::string text = cfg::read_input_file(file);
   std::string message;
-  const urdf::ModelInterfaceSharedPtr model = parse(ss.str(), message);
+  const urdf::ModelInterfaceSharedPtr model = parse(text, message);
   if (!model) throw fail("not a valid URDF" + (message.empty() ? "" : " (" + message + ")"));
 
   const std::string root = selection.root.empty() ? model->getRoot()->name : selection.root;

@@ -19,6 +19,7 @@ command -v clang++ >/dev/null ||
 # -fsanitize=fuzzer (test/fuzz/CMakeLists.txt). Debug keeps the asserts on.
 flags="-fsanitize=address,undefined,float-cast-overflow,fuzzer-no-link -fno-sanitize-recover=all"
 flags+=" -fno-omit-frame-pointer -O1 -g"
+flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"  # as KDL's build: scripts/sanitize.sh says why
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
       -DCMAKE_CXX_FLAGS="$flags" -DVSERVO_FUZZ=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
       >/dev/null

@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 
 flags="-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all"
 flags+=" -fno-omit-frame-pointer -O1 -g"
+# Eigen stops trusting malloc's 16-byte alignment under ASan and offsets its buffers by hand,
+# while KDL, built without ASan, frees them with plain free(): both sides must agree. ASan's
+# malloc, which KDL's calls reach in this process too, returns 16-byte-aligned blocks.
+flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=g++ -DCMAKE_BUILD_TYPE=Debug \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
       -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON >/dev/null  # a sanitized module needs a sanitized Python

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <sys/stat.h>
+
 #include "io/robot_description.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/kinematics.hpp"
@@ -439,6 +441,13 @@ TEST_CASE("URDF errors name the file", "[robot][kdl]") {
   CHECK(m_branch.find("l1, l2") != std::string::npos);
   CHECK(vservo::load_urdf_robot(branched, {"", "l2"})->dof() == 1);
   CHECK(message(config("scara.urdf"), {"", "nowhere"}).find("'nowhere'") != std::string::npos);
+  // Read as a scenario is: a device, a FIFO or a folder is refused at once, never read (without
+  // a writer a FIFO would block, /dev/zero would fill the memory).
+  const auto fifo = dir.path / "fifo.urdf";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK(message(fifo) == fifo.string() + ": is not a regular file (a device, FIFO or socket)");
+  CHECK(message("/dev/zero") == "/dev/zero: is not a regular file (a device, FIFO or socket)");
+  CHECK(message(dir.path) == dir.path.string() + ": is a directory, not a file");
 }
 
 TEST_CASE("KDL's inverse kinematics: the pose reached, within the ranges, or said unreachable", "[robot]") {

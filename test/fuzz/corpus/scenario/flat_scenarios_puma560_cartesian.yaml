@@ -1,7 +1,7 @@
 name: puma560_cartesian
 description: PUMA 560, Cartesian velocity law with inner joint loop, eye-in-hand and
   fixed cameras
-robot: {type: urdf, file: ../configs/puma560.urdf}
+robot: {type: urdf, file: configs/puma560.urdf}
 controller:
   type: cartesian_velocity
   frame: tool

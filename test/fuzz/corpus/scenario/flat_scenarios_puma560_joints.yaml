@@ -1,6 +1,6 @@
 name: puma560_joints
 description: PUMA 560, joint sensors, independent-joint PD, joint-space cosines
-robot: {type: urdf, file: ../configs/puma560.urdf}
+robot: {type: urdf, file: configs/puma560.urdf}
 controller:
   kp: [2000, 4000, 2000, 50, 50, 5]
   kd: [100, 200, 100, 1, 1, 0.02]

@@ -2,7 +2,7 @@ name: puma_lines
 description: 'Thesis 6.3: PUMA 560, line-segment marks, overhead pinhole camera, digitised'
 robot:
   type: urdf
-  file: ../configs/puma560.urdf
+  file: configs/puma560.urdf
   lock: {joint4: 0, joint5: 0, joint6: 0}
 vision:
   type: puma_lines

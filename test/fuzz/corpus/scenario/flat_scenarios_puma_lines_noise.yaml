@@ -2,7 +2,7 @@ name: puma_lines_noise
 description: 'Thesis 6.3: PUMA 560, line-segment marks, digitised, 0.5 px image noise'
 robot:
   type: urdf
-  file: ../configs/puma560.urdf
+  file: configs/puma560.urdf
   lock: {joint4: 0, joint5: 0, joint6: 0}
 vision:
   type: puma_lines

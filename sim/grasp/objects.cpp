@@ -96,8 +96,8 @@ std::vector<Vec3> surface_features(const Object& o, int count) {
   return out;
 }
 
-std::array<Vec3, Hand::kContactPoints> Hand::contact_points() const {
-  std::array<Vec3, kContactPoints> p;
+ContactPoints Hand::contact_points() const {
+  ContactPoints p;
   std::size_t i = 0;
   for (double sx : {-1.0, 1.0})
     for (double sy : {-1.0, 1.0}) p[i++] = Vec3(sx * 0.5 * opening, sy * 0.5 * finger_width, 0.0);
@@ -107,11 +107,10 @@ std::array<Vec3, Hand::kContactPoints> Hand::contact_points() const {
   return p;
 }
 
-ContactForce contact_force(const ContactModel& c, const std::vector<Vec3>& points,
-                           const std::vector<Vec3>& velocities, double table,
+ContactForce contact_force(const ContactModel& c, const ContactPoints& points,
+                           const ContactPoints& velocities, double table,
                            const std::vector<Object>& objects, const std::vector<Pose>& poses, int skip) {
   ContactForce out;
-  out.point_forces.setZero(3, static_cast<Eigen::Index>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i];
     double top = table;

@@ -65,6 +65,7 @@ struct Hand {
   static constexpr int kContactPoints = 9;
   std::array<Vec3, kContactPoints> contact_points() const;
 };
+using ContactPoints = std::array<Vec3, Hand::kContactPoints>;  // the hand's points, in that order
 
 struct ContactModel {
   double stiffness = 5000.0;  // N/m
@@ -76,12 +77,13 @@ struct ContactForce {
   double force = 0.0;        // N, upward on the hand (the force sensor's vertical reading, true)
   double penetration = 0.0;  // m, the deepest contact point's
   int touching = -1;         // the object touched (-1: the table or nothing), deepest point
-  Eigen::Matrix<double, 3, Eigen::Dynamic> point_forces;  // per contact point, world, N
+  Eigen::Matrix<double, 3, Hand::kContactPoints> point_forces =  // per contact point, world, N
+      Eigen::Matrix<double, 3, Hand::kContactPoints>::Zero();
 };
 // (the contact points in the world and their velocities, the table height, each object and its
 // pose, an object to leave out: the one held, or -1) => the force
-ContactForce contact_force(const ContactModel& c, const std::vector<Vec3>& points,
-                           const std::vector<Vec3>& velocities, double table,
+ContactForce contact_force(const ContactModel& c, const ContactPoints& points,
+                           const ContactPoints& velocities, double table,
                            const std::vector<Object>& objects, const std::vector<Pose>& poses, int skip = -1);
 
 // Whether closing the hand at the TCP pose `tcp` (world) catches the object: it fits between

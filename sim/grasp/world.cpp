@@ -18,10 +18,8 @@ void update_world(const Model& m, State& s) {
   w.tcp = frame * g.hand.frame_T_tcp;
   const FrameJacobian J = arm.frame_jacobian(*s.arm_data, s.q, g.hand.frame);
   const Eigen::Matrix<double, 6, 1> xi = J * s.qd;  // the frame's origin velocity, angular velocity
-  thread_local std::vector<Vec3> points, velocities;
-  const auto local = g.hand.contact_points();
-  points.resize(local.size());
-  velocities.resize(local.size());
+  const grasp::ContactPoints local = g.hand.contact_points();
+  grasp::ContactPoints points, velocities;
   for (std::size_t i = 0; i < local.size(); ++i) {
     points[i] = w.tcp * local[i];
     velocities[i] = xi.head<3>() + xi.tail<3>().cross(points[i] - frame.translation());

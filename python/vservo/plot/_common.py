@@ -8,6 +8,7 @@ import csv
 import io
 import json
 import os
+import re
 import tempfile
 
 import numpy as np
@@ -257,6 +258,40 @@ def read_sidecar(csv_path):
         return meta if isinstance(meta, dict) else None
     except (OSError, ValueError):
         return None
+
+
+def holds_data(run, name):
+    """Whether the run has column `name` with a finite value other than 0: a column the law
+    does not use is all zeros (today's joint errors of a visual servo) or all NaN."""
+    if not run.has(name):
+        return False
+    v = run[name]
+    return bool(np.any(np.isfinite(v) & (v != 0)))
+
+
+def kind_of(run):
+    """What a run holds, from its columns: "thesis" (the SCARA's overhead image I1, J1, ...),
+    "skill" (Hager's stereo skills: task_*), "grasp" (Koch's phases: phase, estimate_error),
+    "servo" (a classical visual servo: sd_* or iteration and gain, with the twist v_x ...),
+    "joints" (joint errors e1.. that hold data), else None."""
+    names = run.cols
+    if all(run.has(c) for c in ("I1", "J1", "I2", "J2")):
+        return "thesis"
+    if any(c.startswith("task_") for c in names):
+        return "skill"
+    if run.has("phase") and run.has("estimate_error"):
+        return "grasp"
+    if run.has("v_x") and (any(c.startswith("sd_") for c in names)
+                           or (run.has("iteration") and run.has("gain"))):
+        return "servo"
+    if any(re.fullmatch(r"e\d+", c) and holds_data(run, c) for c in names):
+        return "joints"
+    return None
+
+
+def run_name(run):
+    """The CSV's path, else (in memory) the scenario's name, for one-line messages."""
+    return run.path if run.path != "(in memory)" else (run.scenario or run.path)
 
 
 def check_columns(run, names):

@@ -8,6 +8,12 @@ points of a miscalibrated rig with the paper's boundaries (51)-(53) drawn over i
                                              the stable points (m) and the analytic boundaries
     figure(result=None, region=None)         a Figure of either or both panels
 
+a run of a stereo skill (controller.type stereo_skill, scenarios/hager/):
+
+    skill_panels(run)                        a Figure: the task errors |task_NAME| (m, log),
+                                             the image error e_norm (log), the screw, the
+                                             tool's path in 3-D (the panels with data)
+
 and the experiments of its section V (the report vservo.report.hager1997 draws them from
 vservo-sim runs: vservo.plot Runs, or anything indexed by column name):
 
@@ -30,9 +36,12 @@ import math
 import numpy as np
 from matplotlib.colors import ListedColormap, Normalize, TwoSlopeNorm
 from matplotlib.lines import Line2D
+from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
 
 from ..analysis import hager as _h
-from ._common import Figure, colours, options, panel_title
+from ._common import (Figure, InputError, as_runs, colours, envelope, holds_data, options,
+                      panel_title, run_name, thin_path)
+from .servo import law_unit
 
 STABLE, UNSTABLE = "#cfe8cf", "#f2c4c4"
 
@@ -170,6 +179,113 @@ def figure(result=None, region=None, xs=None, ys=None):
         eigen_map(axes[0], result)
     if region is not None:
         stable_region(axes[-1], *region, xs=xs, ys=ys)
+    return fig
+
+
+# ----------------------------------------------------------------------------- a skill's run
+
+def task_names(run):
+    """The skills of a run with a true task error task_NAME_x, _y, _z, in column order."""
+    return [c[5:-2] for c in run.cols if c.startswith("task_") and c.endswith("_x")
+            and all(run.has(c[:-1] + a) for a in "yz")]
+
+
+def _log_lines(ax, t, series):
+    """(label, y) on a log axis, the samples <= 0 left out; the panel says how many."""
+    hidden = 0
+    for k, (label, y) in enumerate(series):
+        bad = np.isfinite(y) & (y <= 0)
+        hidden += int(bad.sum())
+        ax.plot(*envelope(t, np.where(bad, np.nan, y)), color=colours(k), lw=1.3, label=label)
+    ax.set_yscale("log")
+    ax.grid(True, which="both", lw=0.3, alpha=0.5)
+    if hidden:
+        ax.text(0.99, 0.02, f"{hidden} samples = 0 not drawn (log scale)",
+                transform=ax.transAxes, ha="right", va="bottom", fontsize=options.note,
+                color="0.3")
+
+
+def skill_panels(run, title=None):
+    """One stereo-skill run (a vservo.Result, a DataFrame or a CSV path) as a Figure of the
+    panels it has data for: the true task error |task_NAME| of each skill (m, log), the
+    image error |e| (e_norm, log) with the stop threshold, the commanded screw (v, m/s;
+    w, rad/s; world axes) and the tool's true path in 3-D (start circle, end square)."""
+    r = as_runs(run)[0]
+    t = r["t"]
+    tasks = [(name, np.sqrt(sum(r[f"task_{name}_{a}"] ** 2 for a in COMPONENTS)))
+             for name in task_names(r)]
+    tasks = [(name, y) for name, y in tasks if np.any(np.isfinite(y) & (y > 0))]
+    draw = []
+    if tasks:
+        draw.append("task")
+    if r.has("e_norm") and np.any(np.isfinite(r["e_norm"]) & (r["e_norm"] > 0)):
+        draw.append("e_norm")
+    for part in ("v", "w"):
+        if any(holds_data(r, f"{part}_{a}") for a in COMPONENTS):
+            draw.append(part)
+    if all(r.has(f"tool_{a}") for a in COMPONENTS) and \
+            np.isfinite(np.column_stack([r[f"tool_{a}"] for a in COMPONENTS])).all(axis=1).any():
+        draw.append("tool")
+    if not draw:
+        raise InputError(f"{run_name(r)}: no stereo-skill columns with data (task_NAME_x, "
+                         "e_norm, v_x, tool_x): not a skill (controller.type stereo_skill)?")
+    n = len(draw)
+    ncols = min(n, 3)
+    nrows = -(-n // ncols)
+    fig = Figure(figsize=(5.4 * ncols, 4.2 * nrows + 0.5), dpi=options.dpi,
+                 layout="constrained")
+    for k, what in enumerate(draw):
+        ax = fig.add_subplot(nrows, ncols, k + 1, projection="3d" if what == "tool" else None)
+        if what == "task":
+            _log_lines(ax, t, [(f"|task_{name}|", y) for name, y in tasks])
+            ax.set_ylabel("task error (m)", fontsize=options.label)
+            ax.legend(fontsize=options.legend, loc="best")
+            panel_title(ax, "true task errors (log scale)")
+        elif what == "e_norm":
+            _log_lines(ax, t, [("|e|", r["e_norm"])])
+            stop = r.param("controller.stop.e_norm")
+            if isinstance(stop, (int, float)) and stop > 0:
+                ax.axhline(stop, color="0.4", ls="--", lw=0.9, label=f"stop: |e| < {stop:g}")
+                ax.legend(fontsize=options.legend, loc="best")
+            unit = law_unit(r)
+            ax.set_ylabel(f"|e| ({unit})" if unit else "|e|", fontsize=options.label)
+            panel_title(ax, "image error norm |e| (e_norm, log scale)")
+        elif what in ("v", "w"):
+            for j, a in enumerate(COMPONENTS):
+                ax.plot(*envelope(t, r[f"{what}_{a}"]), color=colours(j), lw=1.2,
+                        label=f"{what}_{a}")
+            ax.axhline(0.0, color="0.5", lw=0.6)
+            ax.set_ylabel(f"{what} ({'m/s' if what == 'v' else 'rad/s'})",
+                          fontsize=options.label)
+            ax.legend(fontsize=options.legend, loc="best")
+            ax.grid(True, lw=0.3, alpha=0.6)
+            panel_title(ax, "commanded screw: " + ("velocity v" if what == "v"
+                                                   else "angular velocity w"))
+        else:
+            x, y, z = (r[f"tool_{a}"] for a in COMPONENTS)
+            ax.plot(*thin_path(x, y, z), color="C0", lw=1.4, label="tool")
+            ok = np.flatnonzero(np.isfinite(x) & np.isfinite(y) & np.isfinite(z))
+            ax.plot([x[ok[0]]], [y[ok[0]]], [z[ok[0]]], marker="o", color="C0", mec="k",
+                    ls="none", label="start")
+            ax.plot([x[ok[-1]]], [y[ok[-1]]], [z[ok[-1]]], marker="s", color="C0", mec="k",
+                    ls="none", label="end")
+            ax.set_xlabel("x (m)", fontsize=options.label)
+            ax.set_ylabel("y (m)", fontsize=options.label)
+            ax.set_zlabel("z (m)", fontsize=options.label)
+            ax.legend(fontsize=options.legend, loc="upper left")
+            panel_title(ax, "the tool's true path (world, m)")
+        ax.tick_params(labelsize=options.tick)
+        if what != "tool":
+            ax.set_xlabel("t (s)", fontsize=options.label)
+    if title is None:
+        names = ", ".join(name for name in task_names(r)) or "no task"
+        title = f"{r.describe()}: stereo skill ({names})"
+        m = ((r.meta or {}).get("metrics") or {}).get("skill")
+        if isinstance(m, dict) and "converged" in m:
+            title += (f", converged at {float(m['converged_at']):.3g} s"
+                      if m["converged"] and m.get("converged_at") is not None
+                      else ", not converged")
+    fig.suptitle(title, fontsize=options.suptitle)
     return fig
 
 

@@ -173,6 +173,17 @@ struct ViewArgs {
   std::vector<std::string> snapshots;  // "t=1.5" or "1.5"
 };
 
+nlohmann::json video_json(const vservo::RunViewer& v, const std::string& file) {
+  const vservo::VideoLayout& L = v.layout();
+  nlohmann::json panels = nlohmann::json::array();
+  for (const vservo::VideoPanel& p : L.panels)
+    panels.push_back({{"view", p.name}, {"x0", p.x0}, {"y0", p.y0}, {"width", p.width}, {"height", p.height},
+                      {"sx", p.sx}, {"sy", p.sy}, {"image_width", p.image_width}, {"image_height", p.image_height}});
+  return {{"file", file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file)},
+          {"frames", v.frames()}, {"fps", v.fps()}, {"stills", v.stills()},
+          {"width", L.width}, {"height", L.height}, {"marker_radius", L.marker_radius}, {"panels", panels}};
+}
+
 int cmd_run(const std::string& file, const std::vector<std::string>& sets,
             std::optional<std::string> out, bool quiet, const ViewArgs& view) {
   using vservo::cfg::ConfigError;
@@ -244,10 +255,14 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets,
       });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (viewer) viewer->finish();
-  if (to_stdout)
+  if (to_stdout) {
     writer.finish();
-  else
-    vservo::publish_run(writer, vservo::sidecar_json(sc, r, csv, writer.rows()));
+  } else {
+    nlohmann::json side_json = vservo::sidecar_json(sc, r, csv, writer.rows());
+    // Where the views are in the frames: to find a camera pixel in the video or a still.
+    if (viewer) side_json["video"] = video_json(*viewer, vfile);
+    vservo::publish_run(writer, side_json);
+  }
   if (viewer)
     for (double t : viewer->missed_snapshots())
       std::fprintf(stderr, "vservo-sim: warning: --snapshot t=%g: after the run's last row (t = %g s): no still written\n",

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "sim/control/law.hpp"
 #include "sim/control/phases.hpp"
 #include "sim/control/stereo_skill.hpp"
 #include "sim/control/visual_servo.hpp"
@@ -14,6 +15,11 @@
 namespace vservo {
 
 namespace {
+
+// What a run's components must produce for a column to be in its default trace: a joint
+// reference followed (q_des, e, e_true), dynamics (torques, accelerations), joints measured
+// from camera images (q_img, the source switch and the detector's residual), sensor faults.
+enum class Needs { nothing, reference, dynamics, image_joints, faults };
 
 // A column, or with `per_joint` one column per joint named prefix1 .. prefixN, each reading
 // joint i. Units: a joint's own (revolute rad-based, prismatic m-based) unless fixed. Columns
@@ -27,12 +33,13 @@ struct ColumnSpec {
   double (*get)(const State&, int);
   const char* group;  // output.columns' name for a set of columns
   bool thesis = false;
+  Needs need = Needs::nothing;  // what a run must have for the column in its default trace
 };
 
-#define VS_JOINT_COLUMN(group, prefix, unit, what, expr) \
-  ColumnSpec { prefix, true, JointQuantity::unit, nullptr, what, [](const State& s, int i) { return expr; }, group }
-#define VS_JOINT_FLAG(group, prefix, what, expr) \
-  ColumnSpec { prefix, true, JointQuantity::position, "1", what, [](const State& s, int i) { return expr; }, group }
+#define VS_JOINT_COLUMN(group, need, prefix, unit, what, expr) \
+  ColumnSpec { prefix, true, JointQuantity::unit, nullptr, what, [](const State& s, int i) { return expr; }, group, false, need }
+#define VS_JOINT_FLAG(group, need, prefix, what, expr) \
+  ColumnSpec { prefix, true, JointQuantity::position, "1", what, [](const State& s, int i) { return expr; }, group, false, need }
 #define VS_COLUMN(group, name, unit, what, expr) \
   ColumnSpec { name, false, JointQuantity::position, unit, what, [](const State& s, int) { return expr; }, group }
 #define VS_THESIS_COLUMN(group, name, unit, what, expr) \
@@ -42,28 +49,29 @@ constexpr const char *kState = "state", *kReference = "reference", *kTorques = "
                       *kErrors = "errors", *kImage = "image", *kSensors = "sensors",
                       *kRobot = "robot", *kCartesian = "cartesian", *kServo = "servo", *kSkill = "skill", *kGrasp = "grasp";
 
+using N = Needs;
 const ColumnSpec kColumns[] = {
     VS_COLUMN(kState, "t", "s", "time", s.t),
-    VS_JOINT_COLUMN(kReference, "q_des", position, "desired joint value", s.ref.q[i]),
-    VS_JOINT_COLUMN(kReference, "qd_des", velocity, "desired joint velocity", s.ref.qd[i]),
-    VS_JOINT_COLUMN(kState, "q", position, "joint value", s.q[i]),
-    VS_JOINT_COLUMN(kState, "qd", velocity, "joint velocity", s.qd[i]),
-    VS_JOINT_COLUMN(kState, "qdd", acceleration, "joint acceleration produced by tau at (q, qd)", s.qdd[i]),
-    VS_JOINT_COLUMN(kTorques, "tau", force, "torque/force applied over the next step (saturated)", s.tau[i]),
-    VS_JOINT_COLUMN(kTorques, "tau_dist", force, "disturbance added to tau over the next step", s.tau_dist[i]),
-    VS_JOINT_FLAG(kTorques, "sat", "1 if the PD output was above the torque limit, else 0",
+    VS_JOINT_COLUMN(kReference, N::reference, "q_des", position, "desired joint value", s.ref.q[i]),
+    VS_JOINT_COLUMN(kReference, N::reference, "qd_des", velocity, "desired joint velocity", s.ref.qd[i]),
+    VS_JOINT_COLUMN(kState, N::nothing, "q", position, "joint value", s.q[i]),
+    VS_JOINT_COLUMN(kState, N::nothing, "qd", velocity, "joint velocity", s.qd[i]),
+    VS_JOINT_COLUMN(kState, N::dynamics, "qdd", acceleration, "joint acceleration produced by tau at (q, qd)", s.qdd[i]),
+    VS_JOINT_COLUMN(kTorques, N::dynamics, "tau", force, "torque/force applied over the next step (saturated)", s.tau[i]),
+    VS_JOINT_COLUMN(kTorques, N::dynamics, "tau_dist", force, "disturbance added to tau over the next step", s.tau_dist[i]),
+    VS_JOINT_FLAG(kTorques, N::dynamics, "sat", "1 if the PD output was above the torque limit, else 0",
                   s.tau_cmd[i] != s.tau[i] ? 1.0 : 0.0),
-    VS_JOINT_COLUMN(kErrors, "e", position, "image-space error q_des_img - q_img", s.e[i]),
-    VS_JOINT_COLUMN(kErrors, "edot", velocity, "error rate used by the PD law", s.edot[i]),
-    VS_JOINT_COLUMN(kErrors, "e_true", position, "true joint error q_des - q", s.ref.q[i] - s.q[i]),
-    VS_JOINT_COLUMN(kImage, "q_img", position, "joint value recovered from the image", s.q_img[i]),
-    VS_JOINT_COLUMN(kImage, "q_des_img", position, "desired joint value through the cameras", s.q_des_img[i]),
-    VS_JOINT_COLUMN(kSensors, "q_sens", position, "joint sensor reading", s.q_sens[i]),
-    VS_JOINT_FLAG(kSensors, "src", "source of the joint's error: 0 camera, 1 joint sensor",
+    VS_JOINT_COLUMN(kErrors, N::reference, "e", position, "image-space error q_des_img - q_img", s.e[i]),
+    VS_JOINT_COLUMN(kErrors, N::reference, "edot", velocity, "error rate used by the PD law", s.edot[i]),
+    VS_JOINT_COLUMN(kErrors, N::reference, "e_true", position, "true joint error q_des - q", s.ref.q[i] - s.q[i]),
+    VS_JOINT_COLUMN(kImage, N::image_joints, "q_img", position, "joint value recovered from the image", s.q_img[i]),
+    VS_JOINT_COLUMN(kImage, N::image_joints, "q_des_img", position, "desired joint value through the cameras", s.q_des_img[i]),
+    VS_JOINT_COLUMN(kSensors, N::nothing, "q_sens", position, "joint sensor reading", s.q_sens[i]),
+    VS_JOINT_FLAG(kSensors, N::image_joints, "src", "source of the joint's error: 0 camera, 1 joint sensor",
                   s.source[static_cast<std::size_t>(i)] == Source::sensor ? 1.0 : 0.0),
-    VS_JOINT_FLAG(kSensors, "fault", "1 while a sensor fault is active on the joint",
+    VS_JOINT_FLAG(kSensors, N::faults, "fault", "1 while a sensor fault is active on the joint",
                   s.faulty[static_cast<std::size_t>(i)] ? 1.0 : 0.0),
-    VS_JOINT_COLUMN(kSensors, "residual", position, "|q_sens - q_img|, the fault detector's input",
+    VS_JOINT_COLUMN(kSensors, N::image_joints, "residual", position, "|q_sens - q_img|, the fault detector's input",
                     std::abs(s.q_sens[i] - s.q_img[i])),
     VS_THESIS_COLUMN(kImage, "frame_overhead", "1", "index of the overhead frame the measurement came from",
                      static_cast<double>(s.frame_overhead)),
@@ -124,9 +132,9 @@ double image_value(const State& s, int key) {
   return im.value[static_cast<std::size_t>(k & 3)];
 }
 
-// desired: with the `_des` columns of the image the nominal robot at the reference gives (a
-// visual-servo run has no joint reference: its goal is the law's s*, the sd_* columns).
-void add_image_columns(const FeatureVision& v, bool desired, std::vector<Column>& cols) {
+// desired[c]: camera c with the `_des` columns of its desired image: the nominal robot's at the
+// reference, or the law's goal image (a visual servo's s* in pixels).
+void add_image_columns(const FeatureVision& v, const std::vector<char>& desired, std::vector<Column>& cols) {
   struct Entry {
     const char* suffix;
     const char* unit;
@@ -147,7 +155,7 @@ void add_image_columns(const FeatureVision& v, bool desired, std::vector<Column>
       const int n = shape == 1 ? 4 : 2;
       for (int k = 0; k < n; ++k) {
         cols.push_back({stem + e[k].suffix, e[k].unit, e[k].what, image_value, image_key(c, f, k), kImage, {}});
-        if (desired)
+        if (desired[c])
           cols.push_back({stem + e[k].suffix + "_des", e[k].unit, e[k].what, image_value,
                           image_key(c, f, k | kDesired), kImage, {}});
       }
@@ -300,19 +308,36 @@ void add_grasp_columns(std::vector<Column>& cols) {
 }  // namespace
 
 std::vector<Column> csv_columns(const Model& m) {
+  const bool image_joints = m.cameras.enabled || m.joint_vision;
+  const auto fits = [&](Needs n) {
+    switch (n) {
+      case Needs::nothing: return true;
+      case Needs::reference: return follows_reference(m);
+      case Needs::dynamics: return !(m.arm && m.arm->kinematic());
+      case Needs::image_joints: return image_joints;
+      case Needs::faults: return image_joints || !m.faults.list.empty();
+    }
+    return true;
+  };
   std::vector<Column> cols;
   for (const ColumnSpec& c : kColumns) {
     if (c.thesis && !m.cameras.enabled) continue;
     if (!c.per_joint) {
-      cols.push_back({c.name, c.fixed_unit, c.what, c.get, 0, c.group, {}});
+      cols.push_back({c.name, c.fixed_unit, c.what, c.get, 0, c.group, {}, fits(c.need)});
       continue;
     }
     for (int i = 0; i < m.dof(); ++i)
       cols.push_back({c.name + std::to_string(i + 1),
                       c.fixed_unit ? c.fixed_unit : joint_unit(m.joint_kind(i), c.quantity),
-                      c.what, c.get, i, c.group, c.name});
+                      c.what, c.get, i, c.group, c.name, fits(c.need)});
   }
-  if (m.vision) add_image_columns(*m.vision, m.servo.camera < 0 && !m.skill.enabled && !m.tracker, cols);
+  if (m.vision) {
+    std::vector<char> desired(m.vision->cameras().size(), follows_reference(m));
+    CameraImage scratch;
+    for (std::size_t c = 0; c < desired.size() && !follows_reference(m); ++c)
+      desired[c] = m.law->goal_image(static_cast<int>(c), scratch);
+    add_image_columns(*m.vision, desired, cols);
+  }
   if (const auto* law = dynamic_cast<const VisualServoLaw*>(m.law.get())) add_servo_columns(*law, cols);
   if (const auto* law = dynamic_cast<const StereoSkillLaw*>(m.law.get())) add_skill_columns(*law, cols);
   if (m.grasp.enabled && dynamic_cast<const PhasedLaw*>(m.law.get())) add_grasp_columns(cols);
@@ -354,7 +379,12 @@ const std::vector<std::string>& column_groups() {
 
 std::vector<Column> select_columns(const std::vector<Column>& all, const std::vector<std::string>& names,
                                    std::size_t* unknown) {
-  if (names.empty()) return all;
+  if (names.empty()) {
+    std::vector<Column> out;
+    for (const Column& c : all)
+      if (c.fits) out.push_back(c);
+    return out;
+  }
   std::vector<char> taken(all.size(), 0);
   std::vector<std::size_t> order;
   const auto take = [&](std::size_t i) {
@@ -366,10 +396,12 @@ std::vector<Column> select_columns(const std::vector<Column>& all, const std::ve
     const bool glob = name.find_first_of("*?") != std::string::npos;
     // A group is always a valid name, even where this run has none of its columns.
     bool matched = std::find(column_groups().begin(), column_groups().end(), name) != column_groups().end();
+    // A group or a pattern picks among the run's default columns; a column's own name (or
+    // stem) and "all" reach any.
     for (std::size_t i = 0; i < all.size(); ++i) {
       const Column& c = all[i];
-      if (name == "all" || name == c.group || name == c.name || name == c.stem ||
-          (glob && glob_match(name, c.name)))
+      if (name == "all" || name == c.name || name == c.stem ||
+          (c.fits && (name == c.group || (glob && glob_match(name, c.name)))))
         take(i), matched = true;
     }
     if (!matched) {

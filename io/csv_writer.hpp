@@ -19,6 +19,7 @@ struct Column {
   int joint;
   const char* group;  // "state", "errors", ...: a name output.columns may give
   std::string stem;   // a per-joint column's name without its number ("q" for q2), else empty
+  bool fits = true;   // produced by this run's robot, cameras, law and faults: in the default trace
 };
 
 // The unit of a joint's quantity: a revolute joint's rad-based, a prismatic joint's m-based.
@@ -34,7 +35,8 @@ const std::vector<Column>& csv_columns();
 const std::vector<std::string>& column_groups();
 
 // The columns `names` asks for, in the order asked (a group, a per-joint stem or a '*' / '?'
-// pattern in file order), each once, `t` always first; every column for an empty list.
+// pattern in file order), each once, `t` always first; for an empty list the run's default
+// trace, the columns that fit it ("all": every column).
 // A name that is no group and matches nothing gives an empty result and its index in `unknown`.
 std::vector<Column> select_columns(const std::vector<Column>& all, const std::vector<std::string>& names,
                                    std::size_t* unknown = nullptr);

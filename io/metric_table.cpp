@@ -1,6 +1,7 @@
 #include "io/metric_table.hpp"
 
 #include "io/csv_writer.hpp"
+#include "sim/control/law.hpp"
 
 #include <cstdio>
 #include <limits>
@@ -46,6 +47,13 @@ const std::vector<MetricColumn>& metric_columns() {
        detection_times},
   };
   return table;
+}
+
+bool metric_fits(const MetricColumn& c, const Model& m) {
+  const std::string_view n = c.name;
+  if (n == "peak_abs_tau" || n == "peak_abs_tau_after" || n == "saturated_time") return !(m.arm && m.arm->kinematic());
+  if (n == "fault_detected_at") return m.cameras.enabled || m.joint_vision || !m.faults.list.empty();
+  return follows_reference(m);  // the image and true joint errors, the settling time
 }
 
 namespace {

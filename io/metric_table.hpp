@@ -21,6 +21,10 @@ struct MetricColumn {
 };
 
 const std::vector<MetricColumn>& metric_columns();
+// Whether the model's run produces the metric (as its trace columns: image and true joint errors
+// where a joint reference is followed, torques where the robot has dynamics, detections where a
+// detector can run): the sweep summary's columns.
+bool metric_fits(const MetricColumn& c, const Model& m);
 
 // A visual-servo run's outcome in words: "converged in N iterations (t = T s)", "did not
 // converge in N iterations (|e| = E)", or the reason it stopped.

@@ -5,6 +5,7 @@
 #include "io/decode/components.hpp"
 #include "io/reader.hpp"
 #include "io/robot_description.hpp"
+#include "sim/control/law.hpp"
 #include "sim/estimators/puma_lines_vision.hpp"
 #include "sim/robot/free_body.hpp"
 #include "sim/robot/kinematic_arm.hpp"
@@ -57,6 +58,10 @@ std::filesystem::path file_key(Reader& r, const char* key) {
   std::filesystem::path p(name);
   if (p.is_relative() && n->file.rfind("--", 0) != 0)
     p = std::filesystem::path(n->file).parent_path() / p;
+  // recorded absolute: the resolved scenario (sidecar, `config`) runs from any folder
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(p, ec);
+  r.record(key, (ec ? p : abs).lexically_normal().string());
   return p;
 }
 
@@ -605,6 +610,25 @@ JointVec initial_from_camera_pose(Reader r, const Model& m) {
   return q;
 }
 
+// The resolved scenario keeps only the sections the run's robot and law use: each section
+// dropped here is one the loader refuses unless it is left at its defaults, so the scenario
+// resolved without it decodes to the same model.
+void prune_unused(Scenario& sc, bool scara) {
+  nlohmann::json& r = sc.resolved;
+  const Model& m = sc.model;
+  if (!follows_reference(m)) r.erase("trajectory");  // a goal of its own
+  if (r.contains("errors")) {
+    nlohmann::json& e = r["errors"];
+    if (!scara) e.erase("image_noise"), e.erase("link_length");  // the thesis cameras', the SCARA's
+    if (m.arm && m.arm->kinematic()) e.erase("disturbance");      // a torque
+    if (e.empty()) r.erase("errors");
+  }
+  if (!m.cameras.enabled) r.erase("detection");  // compares the sensors with the thesis cameras
+  if (!m.cameras.enabled && !m.joint_vision && m.faults.list.empty() &&
+      m.faults.recovery.policy == RecoveryPolicy::none)
+    r.erase("recovery");
+}
+
 Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
   Scenario sc;
   sc.source = source;
@@ -669,6 +693,7 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
     if (ini.has("camera_pose")) {
       if (ini.has("q")) cfg::fail(*ini.node("camera_pose"), "initial.camera_pose", "give initial.q or initial.camera_pose, not both");
       initial.q0 = initial_from_camera_pose(ini.section("camera_pose"), sc.model);
+      ini.out().erase("q");  // the pose decides: the resolved scenario names it alone
     }
     ini.finish();
   }
@@ -717,6 +742,7 @@ Scenario decode_scenario(const cfg::Node& root, const std::string& source) {
     met.finish();
   }
   top.finish();
+  prune_unused(sc, scara);
   return sc;
 }
 
@@ -771,7 +797,8 @@ YAML::Node to_yaml(const nlohmann::json& j) {
 std::string resolved_yaml(const Scenario& sc) {
   YAML::Emitter out;
   out << YAML::BeginDoc << to_yaml(sc.resolved);
-  return std::string("# ") + sc.source + ", every key resolved (vservo-sim config)\n" + out.c_str() + "\n";
+  return std::string("# ") + sc.source +
+         ", every key this run uses, resolved (vservo-sim config); file names absolute\n" + out.c_str() + "\n";
 }
 
 }  // namespace vservo

@@ -174,13 +174,15 @@ std::string csv_line(const std::vector<std::string>& fields) {
   return s;
 }
 
-std::string summary_row(const SweepRun& run, const RunResult& r, bool servo, bool skill, bool grasp) {
+std::string summary_row(const SweepRun& run, const RunResult& r, const std::vector<char>& metrics,
+                        bool servo, bool skill, bool grasp) {
   std::vector<std::string> f;
   f.push_back(std::to_string(run.index));
   for (const auto& v : run.values) f.push_back(v);
   f.push_back(std::to_string(run.seed));
-  for (const auto& c : metric_columns()) {
-    for (double v : c.get(r)) f.push_back(std::isfinite(v) ? number_text(v) : "nan");
+  for (std::size_t k = 0; k < metric_columns().size(); ++k) {
+    if (!metrics[k]) continue;
+    for (double v : metric_columns()[k].get(r)) f.push_back(std::isfinite(v) ? number_text(v) : "nan");
   }
   f.push_back(std::to_string(r.metrics.false_alarms));
   f.push_back(r.diverged ? "1" : "0");
@@ -475,6 +477,7 @@ Sweep::Sweep(SweepSpec spec) : spec_(std::move(spec)) {
   base_seed_ = base.model.seed;
   dof_ = base.model.dof();
   servo_ = base.model.servo.camera >= 0;
+  for (const MetricColumn& c : metric_columns()) metrics_.push_back(metric_fits(c, base.model));
   skill_ = base.model.skill.enabled;
   grasp_ = base.model.grasp.enabled && base.model.tracker && base.model.law && base.model.law->type() == "phases";
   base_parameters_ = base.resolved;
@@ -550,8 +553,9 @@ std::vector<std::string> Sweep::header() const {
   std::vector<std::string> h{"run"};
   for (const auto& a : spec_.axes) h.push_back(a.key);
   h.push_back("seed");
-  for (const auto& c : metric_columns())
-    for (int i = 1; i <= dof_; ++i) h.push_back(std::string(c.name) + std::to_string(i));
+  for (std::size_t k = 0; k < metric_columns().size(); ++k)
+    if (metrics_[k])
+      for (int i = 1; i <= dof_; ++i) h.push_back(std::string(metric_columns()[k].name) + std::to_string(i));
   h.push_back("false_alarms");
   h.push_back("diverged");
   h.push_back("failed");
@@ -645,7 +649,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
           r = vservo::run(sc.model, sc.output.log_every, nullptr);
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-        const std::string line = summary_row(run, r, sweep.servo(), sweep.skill(), sweep.grasp());
+        const std::string line = summary_row(run, r, sweep.metrics(), sweep.servo(), sweep.skill(), sweep.grasp());
         std::string tline = std::to_string(run.index) + ",";
         append_number(tline, wall);
         tline += '\n';
@@ -670,16 +674,35 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
 
   int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), std::max<std::size_t>(1, pending.size())));
-  std::vector<std::thread> pool;
-  // A process limit may refuse threads: the sweep goes on with those it got, or on this one.
+  // Whatever leaves this function (an allocation refused here too) first stops and joins the
+  // workers: a joinable thread destroyed would abort the process.
+  struct Pool {
+    std::vector<std::thread> threads;
+    std::atomic<std::size_t>& next;
+    std::size_t end;
+    ~Pool() {
+      next = end;
+      for (auto& t : threads)
+        if (t.joinable()) t.join();
+    }
+  } pool{{}, next, pending.size()};
+  // A process limit may refuse threads (EAGAIN) or the memory for their state (an address-space
+  // limit): the sweep goes on with those it got, or on this one.
+  try {
+    pool.threads.reserve(static_cast<std::size_t>(n));
+  } catch (const std::bad_alloc&) {
+    n = 0;
+  }
   for (int j = 0; j < n; ++j) {
     try {
-      pool.emplace_back(worker);
+      pool.threads.emplace_back(worker);
     } catch (const std::system_error&) {
+      break;
+    } catch (const std::bad_alloc&) {
       break;
     }
   }
-  if (pool.empty()) worker();
+  if (pool.threads.empty()) worker();
   const auto report = [&] {
     if (progress)
       progress({finished.load(), static_cast<long>(pending.size()),
@@ -697,9 +720,17 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
       lock.lock();
     }
   }
-  for (auto& t : pool) t.join();
+  for (auto& t : pool.threads) t.join();
   report();
-  if (failure) std::rethrow_exception(failure);
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const std::bad_alloc&) {
+      throw OutputError(dir.string() + ": out of memory after " + std::to_string(finished.load()) +
+                        " runs; their rows are kept in " + journal.filename().string() +
+                        ": continue with --resume");
+    }
+  }
 
   out.ran = finished.load();
   out.diverged = diverged.load();

@@ -80,6 +80,7 @@ class Sweep {
   // The summary header, and the row of one finished run.
   std::vector<std::string> header() const;
   bool servo() const { return servo_; }
+  const std::vector<char>& metrics() const { return metrics_; }
   bool skill() const { return skill_; }
   bool grasp() const { return grasp_; }
   // The axes' groups (a plain axis alone, zipped axes together): the first axis of each.
@@ -90,6 +91,7 @@ class Sweep {
   long total_ = 0;
   std::uint64_t base_seed_ = 0;
   int dof_ = 0;  // the base scenario's joints: the summary's metric columns per joint
+  std::vector<char> metrics_;  // per metric_columns() entry: in the summary (metric_fits)
   bool servo_ = false;  // a visual-servo law: the summary has the servo metrics' columns too
   bool skill_ = false;  // a stereo-skill law: the summary has the skill metrics' columns too
   bool grasp_ = false;  // a phased grasp: the summary has the grasp metrics' columns too

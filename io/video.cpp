@@ -12,6 +12,8 @@
 #include "io/config_tree.hpp"
 #include "io/process.hpp"
 #include "io/scenario.hpp"
+#include "sim/control/law.hpp"
+#include "sim/vision/tracker.hpp"
 #include "sim/vision/feature_vision.hpp"
 #include "vision/render.hpp"
 
@@ -347,8 +349,12 @@ struct RunViewer::Impl {
   std::vector<std::vector<std::pair<double, double>>> curves;
   double curve_max = 0;
 
+  std::vector<int> goals;  // the law's goal features (ControlLaw::goal_features)
+  mutable std::shared_ptr<RobotData> tracker_data;  // the true arm's scratch: the estimate's camera pose
+
   Impl(const Scenario& s, const VideoOptions& o) : sc(s), opt(o), L(video_layout(s, o)) {
     font = font_scale(L.width);
+    if (sc.model.law) goals = sc.model.law->goal_features();
     for (const auto& p : L.panels) {
       const std::size_t n = p.camera < 0 ? 1 : sc.model.vision->scene().size();
       trails.emplace_back(n);
@@ -421,8 +427,9 @@ struct RunViewer::Impl {
         const bool line = std::holds_alternative<SceneLine>(sc.model.vision->scene()[f].shape);
         if (line) continue;
         const cv::Point2d a = to_frame(p, cur[f].value[0], cur[f].value[1]);
-        const cv::Point2d d = to_frame(p, des[f].value[0], des[f].value[1]);
         trails[i][f].add(s.t, cur[f].visible ? a.x : nan, a.y, w);
+        if (f >= des.size()) continue;  // a law with no desired image (a skill, phases)
+        const cv::Point2d d = to_frame(p, des[f].value[0], des[f].value[1]);
         desired_trails[i][f].add(s.t, des[f].visible ? d.x : nan, d.y, w);
       }
     }
@@ -534,8 +541,30 @@ struct RunViewer::Impl {
       else current_marker(out, centre);
     };
     for (std::size_t f = 0; f < des.size() && f < scene.size(); ++f) feature(des[f], scene[f], true);
+    // the law's targets (a skill's) where the camera sees them: the goal of the tool's features
+    for (int g : goals)
+      if (static_cast<std::size_t>(g) < cur.size()) feature(cur[static_cast<std::size_t>(g)], scene[static_cast<std::size_t>(g)], true);
     for (std::size_t f = 0; f < cur.size() && f < scene.size(); ++f) feature(cur[f], scene[f], false);
+    if (sc.model.tracker && p.camera == sc.model.tracker->params().camera) draw_tracker(out, p, s);
     text(out, p.name, {p.x0 + 4, p.y0 + static_cast<int>(18 * font)}, kText, 0.5);
+  }
+
+  // The tracker's selection centre (a green cross) and the law's estimate of the tracked
+  // point where the true camera sees it (a light blue ring).
+  void draw_tracker(cv::Mat& out, const VideoPanel& p, const State& s) const {
+    const Eigen::Vector2d& c = s.tracked.centre;
+    if (std::isfinite(c.x()) && std::isfinite(c.y())) {
+      const cv::Point2d q = to_frame(p, c.x(), c.y());
+      const double h = L.marker_radius + 4;
+      cv::line(out, fixed(q - cv::Point2d(h, 0)), fixed(q + cv::Point2d(h, 0)), kCurrent, 2, cv::LINE_AA, 4);
+      cv::line(out, fixed(q - cv::Point2d(0, h)), fixed(q + cv::Point2d(0, h)), kCurrent, 2, cv::LINE_AA, 4);
+    }
+    if (!s.phases.has_estimate || !s.arm) return;
+    if (!tracker_data) tracker_data = s.arm->make_data();
+    const CameraSpec& cam = sc.model.vision->cameras()[static_cast<std::size_t>(p.camera)];
+    const Pose world_T_c = sc.model.vision->camera_pose(p.camera, s.arm.get(), tracker_data.get(), s.q, true);
+    const ImagePoint ip = cam.actual->project(world_T_c.inverse(Eigen::Isometry) * s.phases.estimate);
+    if (ip.why != Visibility::behind) desired_marker(out, to_frame(p, ip.px.x(), ip.px.y()));
   }
 
   // log10 scale over kCurveDecades decades, the top the power of ten at or above the largest

@@ -138,8 +138,8 @@ void measure_listed_cameras(const Model& m, State& s) {
     }
     s.images[c] = ring.delivered(timing.latency, s.image_frame[c]);
     if (m.tracker && ci == m.tracker->params().camera && s.image_frame[c] != s.tracked.frame) track_selection(m, s, c);
-    // a visual-servo law's goal is its s*, not an image of a joint reference
-    if (m.servo.camera < 0 && !m.skill.enabled && !m.tracker) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
+    // a law with a goal of its own leaves the image it set at the start (or none)
+    if (follows_reference(m)) v.desired(ci, m.arm.get(), s.nominal_data.get(), s.ref.q, s.t, s.images_des[c]);
   }
   if (m.servo.camera >= 0) s.servo_camera = v.camera_pose(m.servo.camera, s.arm.get(), s.arm_data.get(), s.q, true);
   if (m.skill.enabled) measure_skill_task(m, s);
@@ -248,6 +248,8 @@ State initial_state(const Model& m) {
     s.image_frame.assign(n, 0);
     s.images.resize(n);
     s.images_des.resize(n);
+    if (!follows_reference(m))
+      for (std::size_t c = 0; c < n; ++c) m.law->goal_image(static_cast<int>(c), s.images_des[c]);
   }
   s.sensors_exact = m.faults.list.empty() && m.sensors.resolution.isZero(0.0) &&
                     m.sensors.noise.isZero(0.0);

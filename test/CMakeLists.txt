@@ -81,3 +81,12 @@ endif()
 # The comparison script itself, on synthetic traces (no ViSP needed).
 add_test(NAME visp_compare_selftest COMMAND ${VSERVO_PYTHON3}
          ${CMAKE_CURRENT_SOURCE_DIR}/visp_compare_selftest.py ${CMAKE_CURRENT_SOURCE_DIR}/visp_compare.py)
+
+# The conformance matrix (test/conformance/matrix.py): every shipped scenario through every path
+# a user has (run, replays, HDF5, videos and stills, Python, plots, sweeps), the list of
+# scenarios read when it runs. Needs ffmpeg and Debian's python3-pandas (scripts/setup.sh --all);
+# without the Python package (the sanitized build) its Python paths are skipped.
+add_test(NAME conformance COMMAND ${VSERVO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/conformance/matrix.py
+         --sim $<TARGET_FILE:vservo-sim> --src ${PROJECT_SOURCE_DIR})
+set_tests_properties(conformance PROPERTIES LABELS conformance
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")

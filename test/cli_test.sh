@@ -453,11 +453,19 @@ assert [r[1] for r in rows[1:]] == ["a,b", 'say "hi"', "plain"], rows
 PY
 
 # Threads the process may not have: a sweep goes on with those it got (here 400 MB of address
-# space hold a few 8 MB thread stacks, not 64). Sanitizers reserve terabytes: not under them.
+# space hold a few 8 MB thread stacks, not 64). How much of it the libraries leave depends on
+# the machine: the sweep either ends with every row, or, when even a run's memory is refused,
+# with exit 1, one line naming it and the rows so far journalled; never a signal.
+# Sanitizers reserve terabytes: not under them.
 if [ -z "${VSERVO_SANITIZED:-}" ]; then
-  (ulimit -v 400000; "$sim" sweep "$src/scenarios/traj3.yaml" --set simulation.duration=0.01 --seeds 40 \
-     --jobs 64 --out "$work/nothreads" -q) && [ "$(wc -l < "$work/nothreads/summary.csv")" -eq 41 ] && ok ||
-    bad "sweep without its threads"
+  err=$( (ulimit -v 400000; "$sim" sweep "$src/scenarios/traj3.yaml" --set simulation.duration=0.01 --seeds 40 \
+     --jobs 64 --out "$work/nothreads" -q) 2>&1); rc=$?
+  if [ $rc -eq 0 ]; then
+    [ "$(wc -l < "$work/nothreads/summary.csv")" -eq 41 ] && ok || bad "sweep without its threads: rows"
+  else
+    [ $rc -eq 1 ] && [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] && [[ $err == *"out of memory after"* ]] &&
+      [ -f "$work/nothreads/summary.csv.partial" ] && ok || bad "sweep without its threads: rc $rc '$err'"
+  fi
 fi
 
 # Stale temporary files of a killed run go the next time the program writes there.

@@ -6,6 +6,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -71,15 +74,79 @@ TEST_CASE("output.columns picks columns by name, joint stem, group and pattern",
   std::size_t bad = 99;
   CHECK(vservo::select_columns(all, {"q", "nope", "e"}, &bad).empty());
   CHECK(bad == 1);
-  // The groups cover every column, so that `all` is their union, for every kind of run.
-  for (const char* name : {"traj3.yaml", "puma560_cartesian.yaml", "free_camera.yaml", "puma_lines.yaml"}) {
+  // The groups cover the default trace's every column, for every kind of run; `all` is the whole set.
+  for (const char* name : {"traj3.yaml", "puma560_cartesian.yaml", "free_camera.yaml", "puma_lines.yaml",
+                           "vs/ibvs_4points.yaml", "hager/point_to_point.yaml", "koch/grasp.yaml"}) {
     INFO(name);
     const std::vector<Column> cols = vservo::csv_columns(vservo::test::model_of(name));
     std::size_t covered = 0;
     for (const std::string& g : vservo::column_groups())
       if (g != "all") covered += vservo::select_columns(cols, {g}).size() - (g == "state" ? 0 : 1);
-    CHECK(covered == cols.size());
+    CHECK(covered == vservo::select_columns(cols, {}).size());
+    CHECK(vservo::select_columns(cols, {"all"}).size() == cols.size());
   }
+}
+
+// The default trace drops only columns that hold nothing for the run: each column of `all` that
+// is not in it keeps one value every row, or is its documented function of kept columns and
+// constant ones (e_true = q_des - q, residual = |q_sens - q_img|); the thesis' default is the
+// whole set.
+TEST_CASE("the default trace holds the columns the run produces", "[output]") {
+  using V = std::vector<std::string>;
+  for (const char* name : {"traj3.yaml", "fig6_4_2_detected.yaml", "puma_lines.yaml"}) {
+    INFO(name);
+    const std::vector<Column> cols = vservo::csv_columns(vservo::test::model_of(name));
+    CHECK(names_of(vservo::select_columns(cols, {})) == names_of(cols));
+  }
+  for (const char* name : {"vs/ibvs_4points.yaml", "vs/puma_ibvs_4points.yaml", "hager/point_to_point.yaml",
+                           "koch/grasp.yaml", "free_camera.yaml", "puma560_joints.yaml"}) {
+    INFO(name);
+    const vservo::Scenario sc = vservo::test::shipped(name, {"simulation.duration=0.5", "output.columns=all"});
+    const std::vector<Column> all = vservo::csv_columns(sc.model);
+    const V kept = names_of(vservo::select_columns(all, {}));
+    std::vector<std::vector<double>> rows;
+    vservo::run(sc.model, sc.output.log_every, [&](const vservo::State& s) {
+      std::vector<double> r;
+      for (const Column& c : all) r.push_back(c.get(s, c.joint));
+      rows.push_back(std::move(r));
+    });
+    REQUIRE(rows.size() > 2);
+    const auto index = [&](const std::string& n) {
+      const auto it = std::find_if(all.begin(), all.end(), [&](const Column& c) { return c.name == n; });
+      REQUIRE(it != all.end());
+      return static_cast<std::size_t>(it - all.begin());
+    };
+    const auto constant = [&](std::size_t c) {
+      return std::all_of(rows.begin(), rows.end(), [&](const std::vector<double>& r) {
+        return std::bit_cast<std::uint64_t>(r[c]) == std::bit_cast<std::uint64_t>(rows[0][c]);
+      });
+    };
+    std::size_t dropped = 0;
+    for (std::size_t c = 0; c < all.size(); ++c) {
+      if (std::find(kept.begin(), kept.end(), all[c].name) != kept.end()) continue;
+      ++dropped;
+      const std::string& n = all[c].name;
+      INFO(n);
+      const std::string joint = std::to_string(all[c].joint + 1);
+      if (n.rfind("e_true", 0) == 0 || n.rfind("residual", 0) == 0) {
+        const bool e_true = n[0] == 'e';
+        const std::size_t a = index(e_true ? "q_des" + joint : "q_sens" + joint);
+        const std::size_t b = index(e_true ? "q" + joint : "q_img" + joint);
+        CHECK(constant(e_true ? a : b));
+        for (const auto& r : rows) CHECK(r[c] == (e_true ? r[a] - r[b] : std::abs(r[a] - r[b])));
+        continue;
+      }
+      CHECK(constant(c));
+    }
+    CHECK(dropped > 0);
+  }
+  // The free camera's IBVS: no torque, saturation, fault or joint-error column; its goal in pixels.
+  const V ibvs = names_of(vservo::trace_columns(vservo::test::shipped("vs/ibvs_4points.yaml")));
+  for (const char* gone : {"tau1", "tau_dist1", "sat1", "qdd1", "fault1", "src1", "e1", "edot1", "e_true1",
+                           "q_des1", "qd_des1", "q_img1", "q_des_img1", "residual1"})
+    CHECK(std::find(ibvs.begin(), ibvs.end(), gone) == ibvs.end());
+  for (const char* there : {"q1", "qd1", "q_sens1", "cam_p1_u", "cam_p1_u_des", "e_norm", "v_x"})
+    CHECK(std::find(ibvs.begin(), ibvs.end(), there) != ibvs.end());
 }
 
 TEST_CASE("output.columns is checked against the run's columns when the scenario loads", "[output][loader]") {

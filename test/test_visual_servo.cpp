@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/scenario.hpp"
+#include "sim/camera/pinhole_model.hpp"
 #include "sim/control/visual_servo.hpp"
 #include "sim/simulation.hpp"
 #include "sim/vs/pose.hpp"
@@ -452,6 +453,41 @@ TEST_CASE("visual_servo: bad scenarios get one line naming the key", "[visual_se
   CHECK(test::error_of(ok + "  scheme: 2.5d\n  depth: desired\n").find("controller.type") != std::string::npos);
   CHECK(test::error_of(ok, {"controller.type=cartesian_velocity", "initial.camera_to_target.translation=[0, 0, 1]"})
             .find("initial.camera_to_target places a visual_servo law's target") != std::string::npos);
+}
+
+}  // namespace vservo
+
+namespace vservo {
+
+// The goal the viewer draws and the trace's _des columns hold: each point of s* (normalised)
+// through the nominal camera's intrinsics, K [x y 1]^T, on a distortion-free camera with skew.
+TEST_CASE("a visual servo's desired image is its s* in pixels, the whole run", "[visual_servo][output]") {
+  for (const char* name : {"ibvs_4points.yaml", "pbvs_4points.yaml", "ibvs25d_4points.yaml"}) {
+    INFO(name);
+    const Model m = test::model_of(std::string("vs/") + name, {"cameras.0.skew=3.5", "simulation.duration=1"});
+    const auto* pin = dynamic_cast<const PinholeModel*>(m.vision->cameras()[0].nominal.get());
+    REQUIRE(pin);
+    const PinholeIntrinsics k = pin->intrinsics();
+    const auto* law = dynamic_cast<const VisualServoLaw*>(m.law.get());
+    REQUIRE(law);
+    // s* of every point from the goal pose, written here: x = X / Z, y = Y / Z in the goal frame
+    const auto& scene = m.vision->scene();
+    long rows = 0;
+    run(m, 10, [&](const State& s) {
+      const CameraImage& des = s.images_des[0];
+      REQUIRE(des.size() == scene.size());
+      for (std::size_t f = 0; f < scene.size(); ++f) {
+        const Eigen::Vector3d P = law->params().cd_T_o * std::get<ScenePoint>(scene[f].shape).p;
+        const double x = P.x() / P.z(), y = P.y() / P.z();
+        CHECK(des[f].visible);
+        // |u| < 1e3 px: 1e-9 px is a few ulps of the projection's arithmetic
+        CHECK(des[f].value[0] == Approx(k.fx * x + k.skew * y + k.cx).margin(1e-9));
+        CHECK(des[f].value[1] == Approx(k.fy * y + k.cy).margin(1e-9));
+      }
+      ++rows;
+    });
+    CHECK(rows > 2);
+  }
 }
 
 }  // namespace vservo

@@ -49,6 +49,14 @@ struct Entry {
 };
 
 // One entry of `skills`: a primitive, or a composition expanded into primitives (Hager IV-B).
+// An operand as written: a point's name, or lists of them (the resolved scenario reads back).
+nlohmann::json names_of(const Node& n) {
+  if (n.kind != Kind::sequence) return n.scalar;
+  nlohmann::json a = nlohmann::json::array();
+  for (const Node& item : n.seq) a.push_back(names_of(item));
+  return a;
+}
+
 // Every point of an operand on the tool's frame (tool) or in the world (target).
 void check_side(const FeatureVision& v, const Operand& o, int frame, bool tool, const Node& at, const std::string& key) {
   for (int i : {o.a, o.b}) {
@@ -78,8 +86,8 @@ SkillGroup read_skill(Reader& r, const FeatureVision& v, int frame, std::size_t 
   if (!tool) cfg::fail(r.anchor(), r.sub("tool"), "missing: the tool's operand (scene points on the robot)");
   if (!target) cfg::fail(r.anchor(), r.sub("target"), "missing: the target's operand (scene points in the world)");
   const std::string tk = r.sub("tool"), gk = r.sub("target");
-  r.record("tool", tool->kind == Kind::scalar ? nlohmann::json(tool->scalar) : nlohmann::json("list"));
-  r.record("target", target->kind == Kind::scalar ? nlohmann::json(target->scalar) : nlohmann::json("list"));
+  r.record("tool", names_of(*tool));
+  r.record("target", names_of(*target));
   const std::size_t first = out.size();
   switch (t) {
     case T::pp: out.push_back({SkillType::point_to_point, {scene_point(v, *tool, tk)}, {scene_point(v, *target, gk)}}); break;
@@ -200,7 +208,7 @@ void read_stereo_skill(Reader& r, Model& m) {
     const Node* axis = a.node("axis");
     if (!axis) cfg::fail(a.anchor(), a.sub("axis"), "missing: the approach axis, two target points [from, to]");
     const auto ft = point_list(v, *axis, a.sub("axis"), 2, "the axis: two scene points [from, to]");
-    a.record("axis", "list");
+    a.record("axis", names_of(*axis));
     ap.from = ft[0], ap.to = ft[1];
     check_side(v, {ap.from, ap.to}, p.frame, false, *axis, a.sub("axis"));
     for (const char* key : {"tool", "target"}) {

@@ -22,12 +22,8 @@ SHORT = {"simulation.duration": 0.5}
 
 
 @pytest.fixture(autouse=True)
-def every_sample():
-    # draw every sample, so that a line's points are the trace's (decimation: its own test)
-    old = vp.options.buckets, vp.options.path_points
-    vp.options.buckets = vp.options.path_points = None
+def _every_sample(every_sample):
     yield
-    vp.options.buckets, vp.options.path_points = old
 
 
 @pytest.fixture(scope="module")

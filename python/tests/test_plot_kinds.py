@@ -29,12 +29,8 @@ DYNAMICS_COLUMNS = r"(tau|tau_dist|sat|qdd)\d+"
 
 
 @pytest.fixture(autouse=True)
-def every_sample():
-    # draw every sample, so that a line's points are the trace's
-    old = vp.options.buckets, vp.options.path_points
-    vp.options.buckets = vp.options.path_points = None
+def _every_sample(every_sample):
     yield
-    vp.options.buckets, vp.options.path_points = old
 
 
 @pytest.fixture(scope="module")

@@ -67,6 +67,7 @@ class PhasedLaw final : public ControlLaw {
   const PhasedParams& params() const { return p_; }
 
   std::string_view type() const override { return "phases"; }
+  bool follows_reference() const override { return false; }
   Command command() const override { return Command::joint_velocity; }
   std::shared_ptr<RobotData> make_data() const override;
   // (observation: tracker selection, force reading, measured joints, t; memory: phases) =>

@@ -1,5 +1,6 @@
 #include "sim/control/stereo_skill.hpp"
 
+#include <algorithm>
 #include <Eigen/QR>
 
 #include <cmath>
@@ -102,6 +103,14 @@ StereoSkillLaw::StereoSkillLaw(std::shared_ptr<const RobotModel> nominal, std::s
     throw std::invalid_argument("stereo_skill: " + std::to_string(rows_) + " error rows (1 to " +
                                 std::to_string(kMaxTaskRows) + ")");
   for (int i = 0; i < nominal_->dof(); ++i) limits_.push_back(nominal_->joint_limits(i));
+}
+
+std::vector<int> StereoSkillLaw::goal_features() const {
+  std::vector<int> out;
+  for (const SkillEntry& e : p_.skills)
+    for (int i : {e.skill->target().a, e.skill->target().b})
+      if (i >= 0 && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+  return out;
 }
 
 std::shared_ptr<RobotData> StereoSkillLaw::make_data() const {

@@ -90,6 +90,8 @@ class StereoSkillLaw final : public ControlLaw {
   const skills::StereoRig2& rig() const { return rig_; }
 
   std::string_view type() const override { return "stereo_skill"; }
+  bool follows_reference() const override { return false; }
+  std::vector<int> goal_features() const override;  // the skills' target points
   Command command() const override { return Command::joint_velocity; }
   std::shared_ptr<RobotData> make_data() const override;
   // (observation: both cameras' delivered images, measured joints, t; memory: servo)

@@ -337,6 +337,18 @@ void VisualServoLaw::twist_to_joints(RobotData& d, const vs::Vec6& v, const Join
   frame_twist_to_joints(*nominal_, d, p_.frame, xi, q, p_.damping, qd_ref);
 }
 
+bool VisualServoLaw::goal_image(int c, CameraImage& out) const {
+  if (c != p_.camera) return false;
+  vision_->image_from(c, p_.cd_T_o, out);
+  std::vector<char> used(out.size(), 0);
+  for (const ServoFeature& f : p_.features)
+    if (f.scene >= 0) used[static_cast<std::size_t>(f.scene)] = 1;
+  for (int i : p_.pose_points) used[static_cast<std::size_t>(i)] = 1;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!used[i]) out[i].visible = false;
+  return true;
+}
+
 void VisualServoLaw::control(const Observation& o, double, ControlMemory& mem) const {
   if (!mem.law_data) mem.law_data = make_data();
   ServoMemory& sv = mem.servo;

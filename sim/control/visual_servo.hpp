@@ -88,6 +88,10 @@ class VisualServoLaw final : public ControlLaw {
   // A feature not seen, no pose, a measured joint outside its range: ModelFailure (the run
   // stops with the reason).
   void control(const Observation& o, double dt, ControlMemory& mem) const override;
+  bool follows_reference() const override { return false; }
+  // The servo camera's goal image: the features the law uses (and the pose's points) seen from
+  // cd_T_o with the nominal camera, analog pixels (s* in pixels).
+  bool goal_image(int c, CameraImage& out) const override;
 
   // One update from an image, exposed for tests and the benchmark:
   // (delivered image, t, servo memory) => servo memory (s, s*, e, |e|, gain, v, estimate).

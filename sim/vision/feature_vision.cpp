@@ -148,6 +148,15 @@ void FeatureVision::desired(int c, const RobotModel* robot, RobotData* data, con
         data, q_des, t, out);
 }
 
+void FeatureVision::image_from(int c, const Pose& camera_T_frame, CameraImage& out) const {
+  CameraSpec analog = cameras_.at(static_cast<std::size_t>(c));
+  analog.digitise = false;
+  const View view{*analog.nominal, analog, camera_T_frame.inverse(Eigen::Isometry), camera_T_frame, nullptr};
+  if (out.size() != scene_.size()) out.resize(scene_.size());
+  for (std::size_t i = 0; i < scene_.size(); ++i)
+    out[i] = std::visit([&](const auto& shape) { return view.image(shape); }, scene_[i].shape);
+}
+
 Pose FeatureVision::camera_pose(int c, const RobotModel* robot, RobotData* data, const JointVec& q,
                                 bool actual) const {
   const CameraSpec& s = cameras_.at(static_cast<std::size_t>(c));

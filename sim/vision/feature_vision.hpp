@@ -86,6 +86,9 @@ class FeatureVision {
   // mount, no noise, digitised like the true one.
   void desired(int c, const RobotModel* robot, RobotData* data, const JointVec& q_des, double t,
                CameraImage& out) const;
+  // Camera c's nominal model, no noise, not digitised, seen from camera_T_frame: every scene
+  // feature as if the frame it is attached to were at that pose (a visual servo's goal cd_T_o).
+  void image_from(int c, const Pose& camera_T_frame, CameraImage& out) const;
   // (robot at q) => camera c's world pose: the true mount (actual) or the nominal one.
   Pose camera_pose(int c, const RobotModel* robot, RobotData* data, const JointVec& q, bool actual) const;
   // (robot at q, t) => the world pose of the frame scene feature f is attached to.

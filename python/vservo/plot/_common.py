@@ -260,6 +260,14 @@ def read_sidecar(csv_path):
         return None
 
 
+def grid_figure(n, width, height):
+    """A figure for n panels, at most 3 a row, each width x height inches: (fig, rows, cols)."""
+    ncols = min(n, 3)
+    nrows = -(-n // ncols)
+    fig = Figure(figsize=(width * ncols, height * nrows + 0.5), dpi=options.dpi, layout="constrained")
+    return fig, nrows, ncols
+
+
 def holds_data(run, name):
     """Whether the run has column `name` with a finite value other than 0: a column the law
     does not use is all zeros (today's joint errors of a visual servo) or all NaN."""

@@ -39,7 +39,7 @@ from matplotlib.lines import Line2D
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
 
 from ..analysis import hager as _h
-from ._common import (Figure, InputError, as_runs, colours, envelope, holds_data, options,
+from ._common import (Figure, InputError, as_runs, colours, envelope, grid_figure, holds_data, options,
                       panel_title, run_name, thin_path)
 from .servo import law_unit
 
@@ -229,11 +229,7 @@ def skill_panels(run, title=None):
     if not draw:
         raise InputError(f"{run_name(r)}: no stereo-skill columns with data (task_NAME_x, "
                          "e_norm, v_x, tool_x): not a skill (controller.type stereo_skill)?")
-    n = len(draw)
-    ncols = min(n, 3)
-    nrows = -(-n // ncols)
-    fig = Figure(figsize=(5.4 * ncols, 4.2 * nrows + 0.5), dpi=options.dpi,
-                 layout="constrained")
+    fig, nrows, ncols = grid_figure(len(draw), 5.4, 4.2)
     for k, what in enumerate(draw):
         ax = fig.add_subplot(nrows, ncols, k + 1, projection="3d" if what == "tool" else None)
         if what == "task":

@@ -28,7 +28,7 @@ import numpy as np
 from matplotlib.patches import Patch
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3-D projection)
 
-from ._common import Figure, InputError, Run, colours, options, panel_title, run_name
+from ._common import InputError, Run, colours, grid_figure, options, panel_title, run_name
 
 # One pale colour a phase (center, depth, approach, descend, close, lift): behind the data.
 PHASE_COLOURS = ("#e8eef7", "#f7ede0", "#e6f2e6", "#f5e4e4", "#ede6f3", "#f2efe0")
@@ -252,11 +252,7 @@ def grasp_panels(run, title=None):
     if not draw:
         raise InputError(f"{run_name(run)}: no grasp columns with data (tcp_*, centre_u, "
                          "estimate_error, force)")
-    n = len(draw)
-    ncols = min(n, 3)
-    nrows = -(-n // ncols)
-    fig = Figure(figsize=(5.6 * ncols, 4.6 * nrows + 0.5), dpi=options.dpi,
-                 layout="constrained")
+    fig, nrows, ncols = grid_figure(len(draw), 5.6, 4.6)
     axes = {what: fig.add_subplot(nrows, ncols, k + 1, projection="3d" if what == "3d" else None)
             for k, (what, _) in enumerate(draw)}
     phase_handles = []

@@ -3,6 +3,7 @@
 # "features lost" (docs/koch2010.md#failures). The cause: each update's inverse kinematics seeded
 # from a fixed posture far from the arm's (controller.ik_seed), as a solver with a default seed
 # would be.
+# expect: exit 4 (features lost: test/conformance/matrix.py)
 name: koch_features_lost
 description: "Koch 2010 trials 7/15: an inverse-kinematics excursion loses the features"
 include: ../grasp.yaml

@@ -18,6 +18,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -569,6 +570,42 @@ std::vector<std::string> Sweep::header() const {
   return h;
 }
 
+namespace {
+// An address-space limit can refuse memory anywhere, also where C++ cannot throw (the JSON
+// library's destructors allocate): a reserve held while the sweep runs is given back at the
+// first refusal, so the allocation goes through; the sweep then hands out no more runs and ends
+// with its rows journalled, once the runs in flight are done.
+constexpr std::size_t kMemoryReserve = std::size_t{32} << 20;  // bytes
+std::atomic<char*> g_reserve{nullptr};
+std::atomic<bool> g_memory_low{false};
+
+void give_back_reserve() {
+  g_memory_low = true;
+  if (char* r = g_reserve.exchange(nullptr)) {
+    delete[] r;
+    return;
+  }
+  std::set_new_handler(nullptr);  // nothing left: new throws std::bad_alloc
+}
+
+struct MemoryReserve {
+  std::new_handler previous;
+  MemoryReserve() {
+    g_memory_low = false;
+    // address space, not touched: a limit on it (ulimit -v) is what refuses memory here
+    char* r = new (std::nothrow) char[kMemoryReserve];
+    g_reserve = r;
+    previous = std::set_new_handler(r ? give_back_reserve : nullptr);
+  }
+  ~MemoryReserve() {
+    std::set_new_handler(previous);
+    delete[] g_reserve.exchange(nullptr);
+  }
+  MemoryReserve(const MemoryReserve&) = delete;
+  MemoryReserve& operator=(const MemoryReserve&) = delete;
+};
+}  // namespace
+
 SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int jobs,
                        bool resume, const std::atomic<bool>* stop,
                        const std::function<void(const SweepProgress&)>& progress) {
@@ -629,13 +666,13 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
   std::exception_ptr failure;
 
   const auto worker = [&]() {
-    while (!(stop && *stop)) {
+    while (!(stop && *stop) && !g_memory_low) {
       const std::size_t k = next.fetch_add(1);
       if (k >= pending.size()) return;
       const std::size_t i = pending[k];
       const SweepRun& run = sweep.runs()[i];
-      const Scenario sc = sweep.scenario_of(i);
       try {
+        const Scenario sc = sweep.scenario_of(i);  // may be refused memory too
         const auto r0 = std::chrono::steady_clock::now();
         RunResult r;
         if (sweep.spec().keep_traces) {
@@ -674,6 +711,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
 
   int n = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), std::max<std::size_t>(1, pending.size())));
+  const MemoryReserve reserve;
   // Whatever leaves this function (an allocation refused here too) first stops and joins the
   // workers: a joinable thread destroyed would abort the process.
   struct Pool {
@@ -711,7 +749,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
   {
     std::unique_lock<std::mutex> lock(mu);
     const auto all_done = [&] {
-      return finished.load() >= static_cast<long>(pending.size()) || failure || (stop && *stop);
+      return finished.load() >= static_cast<long>(pending.size()) || failure || (stop && *stop) || g_memory_low;
     };
     while (!all_done()) {
       cv.wait_for(lock, std::chrono::milliseconds(200), all_done);
@@ -722,15 +760,19 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::filesystem::path& dir, int
   }
   for (auto& t : pool.threads) t.join();
   report();
+  const auto out_of_memory = [&] {
+    return OutputError(dir.string() + ": out of memory after " + std::to_string(finished.load()) +
+                       " runs; their rows are kept in " + journal.filename().string() +
+                       ": continue with --resume");
+  };
   if (failure) {
     try {
       std::rethrow_exception(failure);
     } catch (const std::bad_alloc&) {
-      throw OutputError(dir.string() + ": out of memory after " + std::to_string(finished.load()) +
-                        " runs; their rows are kept in " + journal.filename().string() +
-                        ": continue with --resume");
+      throw out_of_memory();
     }
   }
+  if (g_memory_low && finished.load() < static_cast<long>(pending.size())) throw out_of_memory();
 
   out.ran = finished.load();
   out.diverged = diverged.load();

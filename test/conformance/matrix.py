@@ -419,6 +419,11 @@ class Scenario:
         r = vservo.read_run(self.csv)
         if not same_bits(r.trace.values, read_csv(self.csv).values) or not r.metrics:
             raise Check("read_run of the CLI's CSV differs")
+        h5 = os.path.join(self.work("h5"), "x.h5")
+        if os.path.exists(h5):
+            r5 = vservo.read_run(h5)
+            if list(r5.trace.columns) != list(r.trace.columns) or not same_bits(r5.trace.values, r.trace.values):
+                raise Check("read_run of the CLI's HDF5 trace differs from its CSV")
         units = r.trace.attrs["units"]
         side = json.load(open(self.csv[:-4] + ".json", encoding="utf-8"))
         if [units[c["name"]] for c in side["columns"]] != [c["unit"] for c in side["columns"]]:

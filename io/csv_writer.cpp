@@ -16,11 +16,6 @@ namespace vservo {
 
 namespace {
 
-// What a run's components must produce for a column to be in its default trace: a joint
-// reference followed (q_des, e, e_true), dynamics (torques, accelerations), joints measured
-// from camera images (q_img, the source switch and the detector's residual), sensor faults.
-enum class Needs { nothing, reference, dynamics, image_joints, faults };
-
 // A column, or with `per_joint` one column per joint named prefix1 .. prefixN, each reading
 // joint i. Units: a joint's own (revolute rad-based, prismatic m-based) unless fixed. Columns
 // of the thesis cameras and the SCARA's marks (`thesis`) only where the model has them.
@@ -307,18 +302,20 @@ void add_grasp_columns(std::vector<Column>& cols) {
 
 }  // namespace
 
-std::vector<Column> csv_columns(const Model& m) {
+bool produces(const Model& m, Needs n) {
   const bool image_joints = m.cameras.enabled || m.joint_vision;
-  const auto fits = [&](Needs n) {
-    switch (n) {
-      case Needs::nothing: return true;
-      case Needs::reference: return follows_reference(m);
-      case Needs::dynamics: return !(m.arm && m.arm->kinematic());
-      case Needs::image_joints: return image_joints;
-      case Needs::faults: return image_joints || !m.faults.list.empty();
-    }
-    return true;
-  };
+  switch (n) {
+    case Needs::nothing: return true;
+    case Needs::reference: return follows_reference(m);
+    case Needs::dynamics: return !(m.arm && m.arm->kinematic());
+    case Needs::image_joints: return image_joints;
+    case Needs::faults: return image_joints || !m.faults.list.empty();
+  }
+  return true;
+}
+
+std::vector<Column> csv_columns(const Model& m) {
+  const auto fits = [&](Needs n) { return produces(m, n); };
   std::vector<Column> cols;
   for (const ColumnSpec& c : kColumns) {
     if (c.thesis && !m.cameras.enabled) continue;

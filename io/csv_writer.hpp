@@ -26,6 +26,13 @@ struct Column {
 enum class JointQuantity { position, velocity, acceleration, force };
 const char* joint_unit(JointKind k, JointQuantity q);
 
+// What a run's components must produce for a column or a metric to be in its default trace or
+// the sweep summary: a joint reference followed (q_des, e, e_true), dynamics (torques,
+// accelerations), joints measured from camera images (q_img, the source switch, the detector's
+// residual), sensor faults.
+enum class Needs { nothing, reference, dynamics, image_joints, faults };
+bool produces(const Model& m, Needs n);
+
 // Every column of a run of the model, in file order.
 std::vector<Column> csv_columns(const Model& m);
 // Those of the default model (the thesis SCARA): what `vservo-sim columns` lists.

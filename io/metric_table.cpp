@@ -1,7 +1,6 @@
 #include "io/metric_table.hpp"
 
 #include "io/csv_writer.hpp"
-#include "sim/control/law.hpp"
 
 #include <cstdio>
 #include <limits>
@@ -51,9 +50,9 @@ const std::vector<MetricColumn>& metric_columns() {
 
 bool metric_fits(const MetricColumn& c, const Model& m) {
   const std::string_view n = c.name;
-  if (n == "peak_abs_tau" || n == "peak_abs_tau_after" || n == "saturated_time") return !(m.arm && m.arm->kinematic());
-  if (n == "fault_detected_at") return m.cameras.enabled || m.joint_vision || !m.faults.list.empty();
-  return follows_reference(m);  // the image and true joint errors, the settling time
+  if (n == "peak_abs_tau" || n == "peak_abs_tau_after" || n == "saturated_time") return produces(m, Needs::dynamics);
+  if (n == "fault_detected_at") return produces(m, Needs::faults);
+  return produces(m, Needs::reference);  // the image and true joint errors, the settling time
 }
 
 namespace {
